@@ -1,0 +1,5 @@
+add_executable(vtank main.cpp)
+vtank_target_flags(vtank)
+target_link_libraries(vtank PRIVATE vtank::core CLI11::CLI11)
+target_compile_definitions(vtank PRIVATE VTANK_VERSION="${PROJECT_VERSION}")
+set_target_properties(vtank PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

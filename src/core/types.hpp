@@ -1,0 +1,16 @@
+#pragma once
+/// Small fixed-size linear algebra used throughout vtank (Eigen 3.4). All quantities SI.
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+namespace vtank {
+
+using Vec3 = Eigen::Vector3d;
+using Vec6 = Eigen::Matrix<double, 6, 1>;
+using Mat3 = Eigen::Matrix3d;
+using Mat6 = Eigen::Matrix<double, 6, 6>;
+using VecX = Eigen::VectorXd;
+using MatX = Eigen::MatrixXd;
+using Quat = Eigen::Quaterniond;
+
+} // namespace vtank

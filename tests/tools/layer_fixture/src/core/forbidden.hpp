@@ -1,0 +1,3 @@
+#pragma once
+// deliberately forbidden: core may not depend on rbd
+#include "vtank/rbd/allowed.hpp"
