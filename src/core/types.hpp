@@ -3,6 +3,8 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include <cstdint>
+
 namespace vtank {
 
 using Vec3 = Eigen::Vector3d;
@@ -12,5 +14,8 @@ using Mat6 = Eigen::Matrix<double, 6, 6>;
 using VecX = Eigen::VectorXd;
 using MatX = Eigen::MatrixXd;
 using Quat = Eigen::Quaterniond;
+
+/// Index of a mesh entity or matrix row on one rank.
+using Index = std::int32_t;
 
 } // namespace vtank

@@ -5,7 +5,7 @@
 namespace vtank::units {
 
 inline constexpr double pi = std::numbers::pi;
-inline constexpr double deg = pi / 180.0;     ///< one degree in radians
+inline constexpr double deg = pi / 180.0;       ///< one degree in radians
 inline constexpr double knot = 1852.0 / 3600.0; ///< one knot in m/s
 inline constexpr double g0 = 9.80665;           ///< standard gravity, m/s^2
 
