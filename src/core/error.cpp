@@ -1,14 +1,17 @@
 #include "vtank/core/error.hpp"
 
+#include <string_view>
+
 namespace vtank {
 
 std::string SourceLocation::describe() const {
-  std::string text = file.empty() ? std::string("<input>") : file;
+  std::string text;
+  text.append(file.empty() ? std::string_view("<input>") : std::string_view(file));
   if (line > 0) {
-    text += ":" + std::to_string(line);
+    text.append(1, ':').append(std::to_string(line));
   }
   if (!key_path.empty()) {
-    text += ": key '" + key_path + "'";
+    text.append(": ").append(key_path);
   }
   return text;
 }

@@ -13,7 +13,7 @@ struct SourceLocation {
   int line = 0;
   std::string key_path;
 
-  /// "file:line: key 'a.b'" with the parts that are known.
+  /// "file:line: a.b" with the parts that are known.
   [[nodiscard]] std::string describe() const;
 };
 
