@@ -1,0 +1,300 @@
+#include "vtank/linalg/linear_solver.hpp"
+
+#include "vtank/core/error.hpp"
+#include "vtank/linalg/petsc_session.hpp"
+
+#include <petscksp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+namespace vtank::linalg {
+namespace {
+
+void check(PetscErrorCode ierr, const char *what) {
+  if (ierr != 0) {
+    const char *text = nullptr;
+    PetscErrorMessage(ierr, &text, nullptr);
+    throw RunError(std::string("PETSc failed in ") + what + ": " + (text ? text : "?"));
+  }
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+/// State shared with the convergence test: OpenFOAM-normalised residual of the current iterate.
+struct Convergence {
+  double norm_factor = 1.0;
+  double initial = 0.0;
+  double last = 0.0;
+  double tolerance = 0.0;
+  double rel_tol = 0.0;
+  int min_iter = 0;
+  Vec t = nullptr, v = nullptr;
+};
+
+PetscErrorCode normalised_test(KSP ksp, PetscInt it, PetscReal, KSPConvergedReason *reason,
+                               void *ctx) {
+  auto *c = static_cast<Convergence *>(ctx);
+  *reason = KSP_CONVERGED_ITERATING;
+  if (it == 0) {
+    c->last = c->initial;
+    return 0;
+  }
+  Vec r = nullptr;
+  PetscCall(KSPBuildResidual(ksp, c->t, c->v, &r));
+  PetscReal n1 = 0.0;
+  PetscCall(VecNorm(r, NORM_1, &n1));
+  c->last = n1 / c->norm_factor;
+  if (!std::isfinite(c->last)) {
+    *reason = KSP_DIVERGED_NANORINF;
+  } else if (it >= c->min_iter) {
+    if (c->last < c->tolerance)
+      *reason = KSP_CONVERGED_ATOL;
+    else if (c->last < c->rel_tol * c->initial)
+      *reason = KSP_CONVERGED_RTOL;
+  }
+  return 0;
+}
+
+} // namespace
+
+struct LinearSolver::Impl {
+  std::shared_ptr<const CsrPattern> pattern;
+  std::vector<PetscInt> cols; // global columns as PetscInt
+  Mat a = nullptr;
+  Vec x = nullptr, b = nullptr, ax = nullptr, rowsum = nullptr, t = nullptr, v = nullptr;
+  KSP ksp = nullptr;
+  const CsrMatrix *last_matrix = nullptr;
+  std::uint64_t last_state = 0;
+  bool filled = false;
+  bool serial = true;
+  Convergence conv;
+
+  ~Impl() { destroy(); }
+  void destroy() {
+    if (ksp)
+      KSPDestroy(&ksp);
+    for (Vec *w : {&x, &b, &ax, &rowsum, &t, &v}) {
+      if (*w)
+        VecDestroy(w);
+    }
+    if (a)
+      MatDestroy(&a);
+    filled = false;
+    last_matrix = nullptr;
+  }
+
+  void create(const std::shared_ptr<const CsrPattern> &p, const SolverOptions &o) {
+    destroy();
+    pattern = p;
+    serial = !p->is_distributed();
+    cols.assign(p->global_cols().begin(), p->global_cols().end());
+    const PetscInt n = p->n_rows();
+    std::vector<PetscInt> d(p->d_nnz().begin(), p->d_nnz().end());
+    std::vector<PetscInt> off(p->o_nnz().begin(), p->o_nnz().end());
+    const MPI_Comm comm = p->layout().comm;
+    if (serial) {
+      check(MatCreateSeqAIJ(PETSC_COMM_SELF, n, n, 0, d.data(), &a), "MatCreateSeqAIJ");
+    } else {
+      check(MatCreateAIJ(comm, n, n, static_cast<PetscInt>(p->n_global_rows()),
+                         static_cast<PetscInt>(p->n_global_rows()), 0, d.data(), 0, off.data(), &a),
+            "MatCreateAIJ");
+    }
+    check(MatSetOption(a, MAT_NEW_NONZERO_ALLOCATION_ERR, PETSC_TRUE), "MatSetOption");
+    check(MatCreateVecs(a, &x, &b), "MatCreateVecs");
+    for (Vec *w : {&ax, &rowsum, &t, &v})
+      check(VecDuplicate(b, w), "VecDuplicate");
+    check(KSPCreate(serial ? PETSC_COMM_SELF : comm, &ksp), "KSPCreate");
+    configure(o);
+  }
+
+  void configure(const SolverOptions &o) {
+    if (o.solver == "cg")
+      check(KSPSetType(ksp, KSPCG), "KSPSetType");
+    else if (o.solver == "bicgstab")
+      check(KSPSetType(ksp, KSPBCGS), "KSPSetType");
+    else if (o.solver == "gmres") {
+      check(KSPSetType(ksp, KSPGMRES), "KSPSetType");
+      check(KSPGMRESSetRestart(ksp, o.gmres_restart), "KSPGMRESSetRestart");
+    } else
+      check(KSPSetType(ksp, KSPPREONLY), "KSPSetType");
+    PC pc = nullptr;
+    check(KSPGetPC(ksp, &pc), "KSPGetPC");
+    if (o.solver == "direct") {
+      check(PCSetType(pc, PCLU), "PCSetType");
+      if (!serial)
+        check(PCFactorSetMatSolverType(pc, MATSOLVERMUMPS), "PCFactorSetMatSolverType");
+    } else if (o.preconditioner == "boomeramg") {
+      check(PCSetType(pc, PCHYPRE), "PCSetType");
+      check(PCHYPRESetType(pc, "boomeramg"), "PCHYPRESetType");
+      // 3-D settings recommended by the hypre developers (HMIS + ext+i, threshold 0.5).
+      static int counter = 0;
+      const std::string prefix = "vtank" + std::to_string(counter++) + "_";
+      check(KSPSetOptionsPrefix(ksp, prefix.c_str()), "KSPSetOptionsPrefix");
+      const std::pair<const char *, const char *> opts[] = {
+          {"pc_hypre_boomeramg_coarsen_type", "HMIS"},
+          {"pc_hypre_boomeramg_interp_type", "ext+i"},
+          {"pc_hypre_boomeramg_strong_threshold", "0.5"},
+          {"pc_hypre_boomeramg_P_max", "4"},
+          {"pc_hypre_boomeramg_agg_nl", "1"}};
+      for (const auto &[k, val] : opts) {
+        const std::string key = "-" + prefix + k;
+        check(PetscOptionsSetValue(nullptr, key.c_str(), val), "PetscOptionsSetValue");
+      }
+      check(PCSetFromOptions(pc), "PCSetFromOptions");
+    } else if (o.preconditioner == "gamg") {
+      check(PCSetType(pc, PCGAMG), "PCSetType");
+    } else if (o.preconditioner == "bjacobi_ilu" || (o.preconditioner == "ilu" && !serial)) {
+      check(PCSetType(pc, PCBJACOBI), "PCSetType"); // sub-blocks default to ILU(0)
+    } else if (o.preconditioner == "ilu") {
+      check(PCSetType(pc, PCILU), "PCSetType");
+    } else if (o.preconditioner == "jacobi") {
+      check(PCSetType(pc, PCJACOBI), "PCSetType");
+    } else {
+      check(PCSetType(pc, PCNONE), "PCSetType");
+    }
+    check(KSPSetTolerances(ksp, 0.0, 0.0, 1e30, o.max_iter), "KSPSetTolerances");
+    check(KSPSetInitialGuessNonzero(ksp, o.solver == "direct" ? PETSC_FALSE : PETSC_TRUE),
+          "KSPSetInitialGuessNonzero");
+    check(KSPSetConvergenceTest(ksp, normalised_test, &conv, nullptr), "KSPSetConvergenceTest");
+    check(KSPSetReusePreconditioner(ksp, o.reuse_preconditioner ? PETSC_TRUE : PETSC_FALSE),
+          "KSPSetReusePreconditioner");
+  }
+
+  void copy_values(const CsrMatrix &m) {
+    const auto vals = m.values();
+    if (serial && filled) {
+      PetscScalar *arr = nullptr;
+      check(MatSeqAIJGetArray(a, &arr), "MatSeqAIJGetArray");
+      std::copy(vals.begin(), vals.end(), arr);
+      check(MatSeqAIJRestoreArray(a, &arr), "MatSeqAIJRestoreArray");
+    } else {
+      const auto rp = pattern->row_ptr();
+      for (Index i = 0; i < pattern->n_rows(); ++i) {
+        const auto k0 = rp[static_cast<std::size_t>(i)];
+        const auto nk = static_cast<PetscInt>(rp[static_cast<std::size_t>(i) + 1] - k0);
+        const PetscInt row = static_cast<PetscInt>(pattern->global_of(i));
+        check(MatSetValues(a, 1, &row, nk, cols.data() + k0, vals.data() + k0, INSERT_VALUES),
+              "MatSetValues");
+      }
+      check(MatAssemblyBegin(a, MAT_FINAL_ASSEMBLY), "MatAssemblyBegin");
+      check(MatAssemblyEnd(a, MAT_FINAL_ASSEMBLY), "MatAssemblyEnd");
+      filled = true;
+    }
+    check(MatGetRowSum(a, rowsum), "MatGetRowSum");
+    check(KSPSetOperators(ksp, a, a), "KSPSetOperators");
+    last_matrix = &m;
+    last_state = m.state();
+  }
+};
+
+std::string SolveReport::summary() const {
+  char buf[256];
+  std::snprintf(buf, sizeof buf,
+                "%s: Solving for %s, Initial residual = %.6g, Final residual = %.6g, "
+                "No Iterations %d%s",
+                method.c_str(), field.c_str(), initial_residual, final_residual, iterations,
+                converged ? "" : " (not converged)");
+  return buf;
+}
+
+LinearSolver::LinearSolver(SolverOptions options)
+    : options_(std::move(options)), impl_(std::make_unique<Impl>()) {
+  options_.validate();
+  PetscSession::ensure();
+}
+
+LinearSolver::~LinearSolver() = default;
+LinearSolver::LinearSolver(LinearSolver &&) noexcept = default;
+LinearSolver &LinearSolver::operator=(LinearSolver &&) noexcept = default;
+
+SolveReport LinearSolver::solve(const CsrMatrix &m, std::span<const double> b, std::span<double> x,
+                                std::string_view field) {
+  auto &s = *impl_;
+  const auto n = static_cast<std::size_t>(m.n_rows());
+  if (b.size() < n || x.size() < n)
+    throw RunError("LinearSolver::solve: vector size mismatch");
+  const auto t0 = std::chrono::steady_clock::now();
+  if (s.pattern != m.shared_pattern())
+    s.create(m.shared_pattern(), options_);
+  if (s.last_matrix != &m || s.last_state != m.state() || !s.filled)
+    s.copy_values(m);
+  {
+    PetscScalar *arr = nullptr;
+    check(VecGetArray(s.b, &arr), "VecGetArray");
+    std::copy_n(b.begin(), n, arr);
+    check(VecRestoreArray(s.b, &arr), "VecRestoreArray");
+    check(VecGetArray(s.x, &arr), "VecGetArray");
+    std::copy_n(x.begin(), n, arr);
+    check(VecRestoreArray(s.x, &arr), "VecRestoreArray");
+  }
+  // OpenFOAM's normalisation factor with x̄ = mean of the initial guess.
+  SolveReport rep;
+  rep.field = std::string(field);
+  rep.method =
+      options_.solver == "direct" ? "direct_lu" : options_.solver + "+" + options_.preconditioner;
+  PetscScalar sum = 0.0;
+  check(VecSum(s.x, &sum), "VecSum");
+  const double xbar = sum / static_cast<double>(m.pattern().n_global_rows());
+  PetscReal n_ax = 0.0, n_b = 0.0, n_r = 0.0;
+  check(MatMult(s.a, s.x, s.ax), "MatMult");
+  check(VecWAXPY(s.t, -xbar, s.rowsum, s.ax), "VecWAXPY"); // A x − A x̄
+  check(VecNorm(s.t, NORM_1, &n_ax), "VecNorm");
+  check(VecWAXPY(s.t, -xbar, s.rowsum, s.b), "VecWAXPY"); // b − A x̄
+  check(VecNorm(s.t, NORM_1, &n_b), "VecNorm");
+  check(VecWAXPY(s.t, -1.0, s.ax, s.b), "VecWAXPY"); // b − A x
+  check(VecNorm(s.t, NORM_1, &n_r), "VecNorm");
+  s.conv.norm_factor = n_ax + n_b + 1e-20;
+  s.conv.initial = n_r / s.conv.norm_factor;
+  s.conv.tolerance = options_.tolerance;
+  s.conv.rel_tol = options_.rel_tol;
+  s.conv.min_iter = options_.min_iter;
+  s.conv.t = s.t;
+  s.conv.v = s.v;
+  rep.initial_residual = s.conv.initial;
+  if (!std::isfinite(rep.initial_residual)) {
+    throw RunError("linear solve for '" + rep.field + "': matrix or source is not finite");
+  }
+  if (rep.initial_residual < options_.tolerance && options_.min_iter == 0) {
+    rep.final_residual = rep.initial_residual;
+    rep.converged = true;
+    rep.reason = "initial residual below tolerance";
+    rep.setup_seconds = seconds_since(t0);
+    return rep;
+  }
+  check(KSPSetUp(s.ksp), "KSPSetUp");
+  const auto t1 = std::chrono::steady_clock::now();
+  rep.setup_seconds = std::chrono::duration<double>(t1 - t0).count();
+  check(KSPSolve(s.ksp, s.b, s.x), "KSPSolve");
+  rep.solve_seconds = seconds_since(t1);
+  PetscInt its = 0;
+  check(KSPGetIterationNumber(s.ksp, &its), "KSPGetIterationNumber");
+  KSPConvergedReason reason{};
+  check(KSPGetConvergedReason(s.ksp, &reason), "KSPGetConvergedReason");
+  rep.iterations = static_cast<int>(its);
+  rep.reason = KSPConvergedReasons[reason];
+  // The residual of what is returned, computed explicitly.
+  check(MatMult(s.a, s.x, s.ax), "MatMult");
+  check(VecWAXPY(s.t, -1.0, s.ax, s.b), "VecWAXPY");
+  check(VecNorm(s.t, NORM_1, &n_r), "VecNorm");
+  rep.final_residual = n_r / s.conv.norm_factor;
+  if (!std::isfinite(rep.final_residual)) {
+    throw RunError("linear solve for '" + rep.field + "' diverged (NaN/Inf), " + rep.reason);
+  }
+  rep.converged = rep.final_residual < options_.tolerance ||
+                  rep.final_residual < options_.rel_tol * rep.initial_residual;
+  {
+    const PetscScalar *arr = nullptr;
+    check(VecGetArrayRead(s.x, &arr), "VecGetArrayRead");
+    std::copy_n(arr, n, x.begin());
+    check(VecRestoreArrayRead(s.x, &arr), "VecRestoreArrayRead");
+  }
+  return rep;
+}
+
+} // namespace vtank::linalg

@@ -1,0 +1,53 @@
+#pragma once
+/// PETSc KSP solve of an assembled CsrMatrix, with OpenFOAM-normalised residuals.
+#include "vtank/linalg/csr_matrix.hpp"
+#include "vtank/linalg/solver_options.hpp"
+
+#include <memory>
+#include <span>
+#include <string>
+#include <string_view>
+
+namespace vtank::linalg {
+
+/// Convergence of one linear solve (OpenFOAM-normalised residuals, see SolverOptions).
+struct SolveReport {
+  std::string field;             ///< name of the solved field ("p", "Ux", ...)
+  std::string method;            ///< "cg+boomeramg", ...
+  int iterations = 0;            ///< Krylov iterations (0 when already converged)
+  double initial_residual = 0.0; ///< normalised residual of the initial guess (-)
+  double final_residual = 0.0;   ///< normalised residual of the returned solution (-)
+  bool converged = false;        ///< tolerance or rel_tol met within max_iter
+  std::string reason;            ///< PETSc's KSPConvergedReason as text
+  double setup_seconds = 0.0;    ///< matrix transfer + preconditioner setup (wall time)
+  double solve_seconds = 0.0;    ///< Krylov iterations (wall time)
+  /// One line as OpenFOAM prints it: "cg+boomeramg: Solving for p, Initial residual = ..".
+  [[nodiscard]] std::string summary() const;
+};
+
+/// A linear solver bound to one set of options; keeps its PETSc matrix, vectors and KSP between
+/// solves of matrices on the same pattern (only values are copied, the preconditioner is rebuilt
+/// unless reuse_preconditioner). Collective over the pattern's communicator.
+class LinearSolver {
+public:
+  /// Validates the options (InputError) and initialises PETSc if needed.
+  explicit LinearSolver(SolverOptions options);
+  ~LinearSolver();
+  LinearSolver(LinearSolver &&) noexcept;
+  LinearSolver &operator=(LinearSolver &&) noexcept;
+
+  /// Solves A x = b for the owned rows. x: initial guess in, solution out (owned entries only;
+  /// the caller updates halos). Throws RunError on NaN or a PETSc failure; an iteration cap or
+  /// a Krylov breakdown is reported (converged = false), not thrown.
+  SolveReport solve(const CsrMatrix &a, std::span<const double> b, std::span<double> x,
+                    std::string_view field = "");
+
+  [[nodiscard]] const SolverOptions &options() const { return options_; }
+
+private:
+  struct Impl;
+  SolverOptions options_;
+  std::unique_ptr<Impl> impl_;
+};
+
+} // namespace vtank::linalg

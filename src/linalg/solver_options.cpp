@@ -1,0 +1,158 @@
+#include "vtank/linalg/solver_options.hpp"
+
+#include "vtank/core/error.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <numeric>
+
+namespace vtank::linalg {
+namespace {
+
+std::string join(const std::vector<std::string> &names) {
+  std::string out;
+  for (const auto &n : names)
+    out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
+void check_choice(const std::string &value, const std::vector<std::string> &choices,
+                  const std::string &key) {
+  if (std::find(choices.begin(), choices.end(), value) == choices.end()) {
+    throw InputError(SourceLocation{"", 0, key},
+                     "unknown value '" + value + "' (valid: " + join(choices) + "; did you mean '" +
+                         nearest_name(value, choices) + "'?)");
+  }
+}
+
+double parse_double(const std::string &text, const std::string &key) {
+  double v = 0.0;
+  const auto *end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, v);
+  if (ec != std::errc() || ptr != end || !std::isfinite(v)) {
+    throw InputError(SourceLocation{"", 0, key}, "expected a number, got '" + text + "'");
+  }
+  return v;
+}
+
+int parse_int(const std::string &text, const std::string &key) {
+  int v = 0;
+  const auto *end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, v);
+  if (ec != std::errc() || ptr != end) {
+    throw InputError(SourceLocation{"", 0, key}, "expected an integer, got '" + text + "'");
+  }
+  return v;
+}
+
+bool parse_bool(const std::string &text, const std::string &key) {
+  if (text == "true")
+    return true;
+  if (text == "false")
+    return false;
+  throw InputError(SourceLocation{"", 0, key}, "expected true or false, got '" + text + "'");
+}
+
+} // namespace
+
+std::string nearest_name(const std::string &word, const std::vector<std::string> &choices) {
+  std::string best;
+  std::size_t best_d = static_cast<std::size_t>(-1);
+  for (const auto &c : choices) {
+    // Levenshtein distance, one row.
+    std::vector<std::size_t> row(c.size() + 1);
+    std::iota(row.begin(), row.end(), std::size_t{0});
+    for (std::size_t i = 1; i <= word.size(); ++i) {
+      std::size_t diag = row[0];
+      row[0] = i;
+      for (std::size_t j = 1; j <= c.size(); ++j) {
+        const std::size_t up = row[j];
+        row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (word[i - 1] == c[j - 1] ? 0 : 1)});
+        diag = up;
+      }
+    }
+    if (row[c.size()] < best_d) {
+      best_d = row[c.size()];
+      best = c;
+    }
+  }
+  return best;
+}
+
+const std::vector<std::string> &SolverOptions::solver_names() {
+  static const std::vector<std::string> names{"cg", "bicgstab", "gmres", "direct"};
+  return names;
+}
+
+const std::vector<std::string> &SolverOptions::preconditioner_names() {
+  static const std::vector<std::string> names{"boomeramg", "gamg",   "bjacobi_ilu",
+                                              "ilu",       "jacobi", "none"};
+  return names;
+}
+
+void SolverOptions::validate(const std::string &key_path) const {
+  check_choice(solver, solver_names(), key_path + ".solver");
+  check_choice(preconditioner, preconditioner_names(), key_path + ".preconditioner");
+  auto bad = [&](const std::string &key, const std::string &what) {
+    throw InputError(SourceLocation{"", 0, key_path + "." + key}, what);
+  };
+  if (!(tolerance >= 0.0))
+    bad("tolerance", "must be >= 0");
+  if (!(rel_tol >= 0.0 && rel_tol < 1.0))
+    bad("rel_tol", "must be in [0, 1)");
+  if (tolerance == 0.0 && rel_tol == 0.0)
+    bad("tolerance", "tolerance and rel_tol are both 0");
+  if (max_iter < 1)
+    bad("max_iter", "must be >= 1");
+  if (min_iter < 0 || min_iter > max_iter)
+    bad("min_iter", "must be in [0, max_iter]");
+  if (gmres_restart < 1)
+    bad("gmres_restart", "must be >= 1");
+}
+
+SolverOptions SolverOptions::from_map(const std::map<std::string, std::string> &values,
+                                      const std::string &key_path) {
+  static const std::vector<std::string> keys{
+      "solver",   "preconditioner", "tolerance",     "rel_tol",
+      "max_iter", "min_iter",       "gmres_restart", "reuse_preconditioner"};
+  SolverOptions o;
+  for (const auto &[key, value] : values) {
+    const std::string path = key_path + "." + key;
+    if (key == "solver")
+      o.solver = value;
+    else if (key == "preconditioner")
+      o.preconditioner = value;
+    else if (key == "tolerance")
+      o.tolerance = parse_double(value, path);
+    else if (key == "rel_tol")
+      o.rel_tol = parse_double(value, path);
+    else if (key == "max_iter")
+      o.max_iter = parse_int(value, path);
+    else if (key == "min_iter")
+      o.min_iter = parse_int(value, path);
+    else if (key == "gmres_restart")
+      o.gmres_restart = parse_int(value, path);
+    else if (key == "reuse_preconditioner")
+      o.reuse_preconditioner = parse_bool(value, path);
+    else {
+      throw InputError(SourceLocation{"", 0, path},
+                       "unknown solver option '" + key + "' (valid: " + join(keys) +
+                           "; did you mean '" + nearest_name(key, keys) + "'?)");
+    }
+  }
+  o.validate(key_path);
+  return o;
+}
+
+SolverOptions SolverOptions::symmetric_default() { return SolverOptions{}; }
+
+SolverOptions SolverOptions::asymmetric_default() {
+  SolverOptions o;
+  o.solver = "bicgstab";
+  o.preconditioner = "bjacobi_ilu";
+  o.tolerance = 1e-8;
+  return o;
+}
+
+} // namespace vtank::linalg

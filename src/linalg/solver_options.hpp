@@ -1,0 +1,46 @@
+#pragma once
+/// Plain options of a linear solve (the case-file schema wraps this struct).
+#include <map>
+#include <string>
+#include <vector>
+
+namespace vtank::linalg {
+
+/// Krylov method + preconditioner + stopping rule of one equation's linear solves.
+///
+/// Residual: OpenFOAM's normalised 1-norm, r = Σ|b − A x| / (Σ|A x − A x̄| + Σ|b − A x̄| + 1e-20)
+/// with x̄ the mean of the current x (OpenFOAM lduMatrix::normFactor). A solve stops when
+/// r < tolerance, or r < rel_tol · r_initial, after at least min_iter iterations.
+///
+/// TOML snippet (schema by the lead):
+///   [solvers.p]  solver = "cg"        preconditioner = "boomeramg"  tolerance = 1e-7  rel_tol =
+///   0.01 [solvers.U]  solver = "bicgstab"  preconditioner = "bjacobi_ilu" tolerance = 1e-8
+struct SolverOptions {
+  std::string solver = "cg"; ///< cg | bicgstab | gmres | direct
+  std::string preconditioner =
+      "boomeramg";                   ///< boomeramg | gamg | bjacobi_ilu | ilu | jacobi | none
+  double tolerance = 1e-6;           ///< absolute bound on the normalised residual (-)
+  double rel_tol = 0.0;              ///< bound relative to the initial residual (-), 0 = off
+  int max_iter = 1000;               ///< iteration cap; hitting it gives converged = false
+  int min_iter = 0;                  ///< iterations done even when already converged
+  int gmres_restart = 30;            ///< GMRES restart length
+  bool reuse_preconditioner = false; ///< keep the preconditioner across changed matrices
+
+  /// Checks names and ranges; InputError naming key and the valid choices otherwise.
+  void validate(const std::string &key_path = "solver") const;
+  /// Valid names of `solver` and `preconditioner`.
+  static const std::vector<std::string> &solver_names();
+  static const std::vector<std::string> &preconditioner_names();
+  /// Options from key/value strings (e.g. command line "--solver p.tolerance=1e-8"). Unknown keys
+  /// and unknown values → InputError with "did you mean".
+  static SolverOptions from_map(const std::map<std::string, std::string> &values,
+                                const std::string &key_path = "solver");
+  /// Defaults by usage: "symmetric" (CG + BoomerAMG) or "asymmetric" (BiCGStab + bjacobi-ILU).
+  static SolverOptions symmetric_default();
+  static SolverOptions asymmetric_default();
+};
+
+/// The nearest of `choices` to `word` by edit distance (for "did you mean" messages).
+std::string nearest_name(const std::string &word, const std::vector<std::string> &choices);
+
+} // namespace vtank::linalg
