@@ -1,0 +1,76 @@
+#!/usr/bin/env python3
+"""vtank_plot: plots and a report for a vtank system-based run folder.
+
+Usage: python3 tools/vtank_plot/vtank_plot.py OUTPUT_DIR [--no-report] [--quiet]
+
+For every maneuver folder OUTPUT_DIR/<maneuver>/ (with timeseries.csv and metrics.json, see
+docs/maneuvering-outputs.md) it writes trajectory, heading_rudder, yaw_rate, speed_drift (and, for
+spirals, spiral) as PNG and SVG into that folder, then OUTPUT_DIR/report.md and a self-contained
+OUTPUT_DIR/report.html. Exit status: 0 done, 2 bad or incomplete input (the message names the
+file and column), 3 matplotlib/numpy unavailable.
+Needs Debian's python3-matplotlib and python3-numpy only.
+"""
+
+import argparse
+import os
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+SYSTEM_PYTHON = "/usr/bin/python3"
+
+
+def _import_or_reexec():
+    """Imports numpy and matplotlib; when this interpreter lacks them (e.g. a pyenv python ahead of
+    Debian's on PATH) and the system python3 has them, re-runs the command with that one."""
+    try:
+        import matplotlib  # noqa: F401
+        import numpy  # noqa: F401
+        return True
+    except ImportError as e:
+        missing = e.name
+    if (os.path.realpath(sys.executable) != os.path.realpath(SYSTEM_PYTHON)
+            and os.access(SYSTEM_PYTHON, os.X_OK) and not os.environ.get("VTANK_PLOT_REEXEC")):
+        os.environ["VTANK_PLOT_REEXEC"] = "1"
+        os.execv(SYSTEM_PYTHON, [SYSTEM_PYTHON, os.path.abspath(__file__)] + sys.argv[1:])
+    print(f"vtank_plot: error: Python module '{missing}' is not available to {sys.executable} "
+          "(install Debian's python3-matplotlib and python3-numpy)", file=sys.stderr)
+    return False
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(prog="vtank_plot", description=__doc__.split("\n\n")[0])
+    parser.add_argument("output_dir", help="vtank run output folder (contains <maneuver>/ folders)")
+    parser.add_argument("--no-report", action="store_true", help="plots only, no report")
+    parser.add_argument("--quiet", action="store_true", help="print nothing on success")
+    args = parser.parse_args(argv)
+    if not _import_or_reexec():
+        return 3
+    sys.path.insert(0, HERE)
+    from vtankplot import outputs, plots, report
+
+    try:
+        folders = outputs.find_maneuvers(args.output_dir)
+        maneuvers = [outputs.Maneuver(f) for f in folders]
+        case = outputs.read_case(os.path.join(args.output_dir, "resolved_case.toml"))
+        written = {}
+        for m in maneuvers:
+            written[m.name] = plots.plot_maneuver(m)
+            if not args.quiet:
+                print(f"vtank_plot: {m.name} ({m.kind}): "
+                      + ", ".join(f"{p}.png/.svg" for p in written[m.name]))
+        if not args.no_report:
+            report.build(args.output_dir, maneuvers, case, written)
+            if not args.quiet:
+                print(f"vtank_plot: wrote {os.path.join(args.output_dir, 'report.md')} and "
+                      "report.html")
+    except outputs.InputError as e:
+        print(f"vtank_plot: error: {e}", file=sys.stderr)
+        return 2
+    except OSError as e:
+        print(f"vtank_plot: error: {e.filename or args.output_dir}: {e.strerror}", file=sys.stderr)
+        return 2
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,233 @@
+"""The run report: one document model rendered as Markdown (``report.md``, images linked) and as
+a self-contained HTML page (``report.html``, images embedded as data URIs)."""
+
+import base64
+import html
+import math
+import os
+
+from .outputs import atomic_write_text
+
+G = 9.80665  # standard gravity [m/s^2]
+KNOT = 1852.0 / 3600.0  # [m/s]
+UNIT_SUFFIXES = (("_degps", "°/s"), ("_mps", "m/s"), ("_deg", "°"), ("_rps", "1/s"),
+                 ("_rpm", "rpm"), ("_kn", "kn"), ("_Nm", "N·m"), ("_N", "N"), ("_m2", "m²"),
+                 ("_m3", "m³"), ("_kg", "kg"), ("_m", "m"), ("_L", "L"), ("_s", "s"))
+PLOT_CAPTIONS = {"trajectory": "Trajectory with ship outlines and metric construction",
+                 "heading_rudder": "Heading change and rudder angle",
+                 "yaw_rate": "Yaw rate", "speed_drift": "Speed and drift angle",
+                 "spiral": "Spiral: steady r′ against δ, both branches"}
+
+
+def split_unit(key):
+    """('advance', 'L') for 'advance_L'; names without a unit suffix are dimensionless."""
+    for suffix, unit in UNIT_SUFFIXES:
+        if key.endswith(suffix) and len(key) > len(suffix):
+            return key[: -len(suffix)], unit
+    return key, "-"
+
+
+def pretty(name):
+    text = name.replace("_", " ").strip()
+    return text[:1].upper() + text[1:]
+
+
+def fmt(value):
+    if isinstance(value, bool):
+        return "yes" if value else "no"
+    if isinstance(value, (int, float)):
+        if not math.isfinite(value):
+            return str(value)
+        if value == 0 or 1e-3 <= abs(value) < 1e6:
+            return f"{value:.4g}" if abs(value) < 1e4 else f"{value:.6g}"
+        return f"{value:.4e}"
+    if isinstance(value, (list, tuple)):
+        return ", ".join(fmt(v) for v in value)
+    return str(value)
+
+
+class Document:
+    """Blocks: ('h', level, text), ('p', text), ('table', header, rows), ('img', [(cap, path)])."""
+
+    def __init__(self):
+        self.blocks = []
+
+    def heading(self, level, text):
+        self.blocks.append(("h", level, text))
+
+    def para(self, text):
+        self.blocks.append(("p", text))
+
+    def table(self, header, rows):
+        if rows:
+            self.blocks.append(("table", header, rows))
+
+    def images(self, items):
+        if items:
+            self.blocks.append(("img", items))
+
+    def markdown(self):
+        out = []
+        for b in self.blocks:
+            if b[0] == "h":
+                out.append("#" * b[1] + " " + b[2])
+            elif b[0] == "p":
+                out.append(b[1])
+            elif b[0] == "table":
+                cells = lambda r: "| " + " | ".join(str(c).replace("|", "\\|") for c in r) + " |"  # noqa
+                out.append("\n".join([cells(b[1]), "|" + "---|" * len(b[1])]
+                                     + [cells(r) for r in b[2]]))
+            elif b[0] == "img":
+                out.append("\n\n".join(f"![{cap}]({path})\n\n*{cap}*" for cap, path in b[1]))
+        return "\n\n".join(out) + "\n"
+
+    def html(self, root, title):
+        body = []
+        for b in self.blocks:
+            if b[0] == "h":
+                body.append(f"<h{b[1]}>{html.escape(b[2])}</h{b[1]}>")
+            elif b[0] == "p":
+                body.append(f"<p>{_inline(b[1])}</p>")
+            elif b[0] == "table":
+                head = "".join(f"<th>{html.escape(str(c))}</th>" for c in b[1])
+                rows = []
+                for r in b[2]:
+                    tds = []
+                    for c in r:
+                        cls = {"PASS": ' class="pass"', "FAIL": ' class="fail"'}.get(str(c), "")
+                        tds.append(f"<td{cls}>{html.escape(str(c))}</td>")
+                    rows.append("<tr>" + "".join(tds) + "</tr>")
+                body.append(f"<table><thead><tr>{head}</tr></thead><tbody>{''.join(rows)}"
+                            "</tbody></table>")
+            elif b[0] == "img":
+                figs = []
+                for cap, path in b[1]:
+                    with open(os.path.join(root, path), "rb") as f:
+                        data = base64.b64encode(f.read()).decode("ascii")
+                    figs.append(f'<figure><img alt="{html.escape(cap)}" '
+                                f'src="data:image/png;base64,{data}"><figcaption>'
+                                f"{html.escape(cap)}</figcaption></figure>")
+                body.append('<div class="figs">' + "".join(figs) + "</div>")
+        return (f"<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
+                f"<title>{html.escape(title)}</title><style>{CSS}</style></head><body>\n"
+                + "\n".join(body) + "\n</body></html>\n")
+
+
+CSS = ("body{font-family:'DejaVu Sans',Helvetica,Arial,sans-serif;max-width:1100px;margin:2em auto;"
+       "padding:0 1em;color:#222;line-height:1.4}h1{border-bottom:2px solid #1f4e79}"
+       "h2{color:#1f4e79;border-bottom:1px solid #ccc;margin-top:2em}"
+       "table{border-collapse:collapse;margin:0.5em 0 1em}th,td{border:1px solid #bbb;"
+       "padding:3px 9px;text-align:left}th{background:#e8eef5}td.pass{color:#1b7a3a;"
+       "font-weight:bold}td.fail{color:#b03a2e;font-weight:bold}figure{margin:0.5em 0 1.5em}"
+       "figure img{max-width:100%;border:1px solid #ddd}figcaption{font-size:0.9em;color:#555}"
+       "code{background:#f3f3f3;padding:0 3px}")
+
+
+def _inline(text):
+    """`code` spans of the Markdown paragraphs, for HTML."""
+    parts = html.escape(text).split("`")
+    return "".join(f"<code>{p}</code>" if k % 2 else p for k, p in enumerate(parts))
+
+
+def _scalars(table, prefix=""):
+    for key, value in (table or {}).items():
+        if isinstance(value, dict):
+            yield from _scalars(value, f"{prefix}{key}.")
+        elif isinstance(value, (int, float, str, bool)):
+            yield f"{prefix}{key}", value
+
+
+def _ship_rows(case, ship):
+    rows, seen = [], set()
+    for key, value in ship.items():
+        name, unit = split_unit(key)
+        rows.append((pretty(name), fmt(value), unit))
+        seen.add(key)
+    case_ship = (case or {}).get("ship")
+    if isinstance(case_ship, dict):
+        for key, value in _scalars(case_ship):
+            if key in seen or key.split(".")[-1] in ("format_version",):
+                continue
+            name, unit = split_unit(key)
+            rows.append((pretty(name), fmt(value), unit))
+    return rows
+
+
+def _approach_rows(maneuvers, case):
+    first = maneuvers[0]
+    ship, ts = first.ship, first.ts
+    U0 = ship.get("U0_mps")
+    if not isinstance(U0, (int, float)) or U0 <= 0:
+        U0 = float(ts["U_mps"][0])
+    L = first.L
+    rows = [("Approach speed U₀", f"{U0:.4g} m/s = {U0 / KNOT:.4g} kn", ""),
+            ("Froude number Fn = U₀/√(gL)", f"{U0 / math.sqrt(G * L):.4f}", "-"),
+            ("L / V", f"{L / U0:.4g}", "s")]
+    if "n_rps" in ts:
+        n0 = float(ts["n_rps"][0])
+        rows.append(("Propeller revolutions at approach", f"{n0:.5g} rps = {60 * n0:.5g} rpm",
+                     ""))
+    if "thrust_N" in ts:
+        rows.append(("Thrust at approach", fmt(float(ts["thrust_N"][0])), "N"))
+    approach = (case or {}).get("approach")
+    if isinstance(approach, dict):
+        for key, value in _scalars(approach):
+            name, unit = split_unit(key)
+            rows.append((pretty(name) + " (case)", fmt(value), unit))
+    return rows
+
+
+def build(output_dir, maneuvers, case, plots):
+    """Writes report.md and report.html into ``output_dir``; ``plots`` maps maneuver name to the
+    plot base names written for it."""
+    first = maneuvers[0]
+    doc = Document()
+    title = f"Maneuvering prediction — {first.title_ship}"
+    doc.heading(1, title)
+    doc.para(f"System-based (MMG-type) simulation by vtank; run folder `{os.path.basename(os.path.abspath(output_dir))}`, "
+             f"{len(maneuvers)} maneuver(s). Earth frame: x north along the original course, y "
+             "east (starboard), heading clockwise; positions of the midship point. Lengths also "
+             "in ship lengths L (Lpp).")
+    doc.heading(2, "Ship particulars")
+    doc.table(("Quantity", "Value", "Unit"), _ship_rows(case, first.ship))
+    doc.heading(2, "Approach condition")
+    doc.table(("Quantity", "Value", "Unit"), _approach_rows(maneuvers, case))
+    doc.heading(2, "IMO MSC.137(76) assessment")
+    rows = []
+    for m in maneuvers:
+        for c in m.imo:
+            if not isinstance(c, dict):
+                continue
+            ok = c.get("pass")
+            rows.append((m.name, pretty(str(c.get("criterion", "?"))), fmt(c.get("value")),
+                         "≤ " + fmt(c.get("limit")), str(c.get("unit", "")),
+                         "PASS" if ok is True else "FAIL" if ok is False else "n/a"))
+    if rows:
+        doc.table(("Maneuver", "Criterion", "Value", "Limit", "Unit", "Result"), rows)
+        n_fail = sum(1 for r in rows if r[-1] == "FAIL")
+        doc.para(f"{len(rows) - n_fail} of {len(rows)} criteria met."
+                 + (" **Not compliant.**" if n_fail else ""))
+    else:
+        doc.para("No IMO criteria apply to the maneuvers of this run.")
+    doc.para("Criteria of IMO Resolution MSC.137(76) (2002), Annex 5.3, with the explanatory notes "
+             "MSC/Circ.1053; full-load, deep-water, calm conditions at the test speed.")
+    for m in maneuvers:
+        doc.heading(2, f"{m.name} ({m.kind.replace('_', ' ')})")
+        params = [(pretty(split_unit(k)[0]), fmt(v), split_unit(k)[1])
+                  for k, v in _scalars(m.maneuver) if k not in ("kind",)]
+        if params:
+            doc.heading(3, "Parameters")
+            doc.table(("Parameter", "Value", "Unit"), params)
+        doc.heading(3, "Metrics")
+        rows = [(pretty(split_unit(k)[0]), fmt(v), split_unit(k)[1])
+                for k, v in m.metrics.items() if not isinstance(v, (list, dict))]
+        doc.table(("Metric", "Value", "Unit"), rows)
+        if not rows:
+            doc.para("No metrics recorded.")
+        doc.heading(3, "Plots")
+        doc.images([(f"{m.name}: {PLOT_CAPTIONS.get(p, p)}", f"{m.name}/{p}.png")
+                    for p in plots.get(m.name, [])])
+    md = doc.markdown()
+    atomic_write_text(os.path.join(output_dir, "report.md"), md)
+    atomic_write_text(os.path.join(output_dir, "report.html"), doc.html(output_dir, title))
+    return md
