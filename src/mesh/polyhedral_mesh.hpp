@@ -1,0 +1,26 @@
+#pragma once
+/// General polyhedral test meshes (for geometry and order-of-accuracy tests).
+#include "vtank/mesh/poly_mesh.hpp"
+
+#include <array>
+
+namespace vtank::mesh {
+
+/// Box [lo, hi] of n coarse cells per direction in a checkerboard: "even" cells (i+j+k even) are
+/// split into 2×2×2 hexahedra, "odd" cells stay whole and become 24-face, 26-point polyhedra
+/// (each side split into four quads matching the refined neighbours), like the split-hex cells
+/// of snappyHexMesh. Patches xmin, xmax, ymin, ymax, zmin, zmax (type "patch").
+[[nodiscard]] PolyMesh checkerboard_polyhedral_box(const Vec3 &lo, const Vec3 &hi,
+                                                   std::array<Index, 3> n);
+
+/// Median-dual polyhedral mesh of a tetrahedral mesh: one cell per primal point, made of the
+/// parts of the surrounding tetrahedra nearest to it (cut through edge midpoints, face centroids
+/// and tet centroids). The face between two cells collects the pieces around their primal edge
+/// into one (non-planar) polygon; boundary points get cells closed by boundary faces that keep
+/// the primal patch. Throws InputError if a cell of `tets` is not a tetrahedron.
+[[nodiscard]] PolyMesh median_dual(const PolyMesh &tets);
+
+/// median_dual() of box_mesh(lo, hi, n, CellKind::tetrahedra).
+[[nodiscard]] PolyMesh median_dual_box(const Vec3 &lo, const Vec3 &hi, std::array<Index, 3> n);
+
+} // namespace vtank::mesh
