@@ -165,6 +165,22 @@ void Document::apply_override(std::string_view assignment) {
   state_->overridden.insert(walked);
 }
 
+const toml::node *Document::find(std::string_view key_path) const {
+  const toml::node *node = &state_->root;
+  for (const auto &step : split_override_path(key_path, key_path)) {
+    const auto *table = node->as_table();
+    node = table == nullptr ? nullptr : table->get(step.key);
+    if (node != nullptr && step.index >= 0) {
+      const auto *array = node->as_array();
+      node = array == nullptr ? nullptr : array->get(static_cast<std::size_t>(step.index));
+    }
+    if (node == nullptr) {
+      return nullptr;
+    }
+  }
+  return node;
+}
+
 Table Document::root() const { return Table(state_, &state_->root, ""); }
 
 Table::Table(std::shared_ptr<const Document::State> document, const toml::table *table,

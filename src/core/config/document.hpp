@@ -28,6 +28,12 @@ public:
   /// Array elements are addressed as `name[i]` (0-based). Missing tables are created.
   void apply_override(std::string_view assignment);
 
+  /// The value at a key path ("a.b[0].c"), or nullptr when there is none.
+  [[nodiscard]] const toml::node *find(std::string_view key_path) const;
+
+  /// An independent copy (for running variants of one case).
+  [[nodiscard]] Document clone() const { return Document(std::make_shared<State>(*state_)); }
+
   /// The root table.
   [[nodiscard]] Table root() const;
   /// The file this document was read from ("" for parse_string).
