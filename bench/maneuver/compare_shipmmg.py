@@ -1,0 +1,363 @@
+#!/usr/bin/env python3
+"""Side-by-side run of vtank and the public ShipMMG Python package on the KVLCC2 L7 35 deg
+starboard turning circle, same parameter set (Yasukawa & Yoshimura 2015), same approach speed,
+propeller rpm and helm rate. Prints metrics, their differences and timings (min/median).
+
+    python3 bench/maneuver/compare_shipmmg.py --shipmmg PATH [--vtank build/vtank]
+        [--case examples/01_kvlcc2_turning/case.toml] [--reps 7] [--json OUT]
+
+PATH is a checkout of https://github.com/ShipMMG/shipmmg (its folder holding shipmmg/); it is
+only imported, never copied. Needs numpy and scipy (Debian python3-numpy, python3-scipy).
+Without a working vtank (or with --peer-only) only the peer is run and timed.
+See bench/maneuver/README.md for the model differences between the two codes.
+"""
+
+import argparse
+import glob
+import json
+import math
+import os
+import shutil
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(os.path.dirname(HERE))
+DEG = math.pi / 180.0
+
+
+def default_params():
+    for p in (os.path.join(ROOT, "data", "maneuvering", "kvlcc2_mmg_yasukawa2015.json"),
+              os.path.join(ROOT, "..", "shared", "data", "maneuvering",
+                           "kvlcc2_mmg_yasukawa2015.json")):
+        if os.path.exists(p):
+            return p
+    return None
+
+
+def self_propulsion_rps(P, U, rho):
+    """Propeller rps for X_P = R_0 at speed U on a straight course (beta = r = delta = 0, so
+    w_P = w_P0 in every wake model): (1 - t_P) rho n^2 D^4 K_T(J) = 0.5 rho L d U^2 R'_0."""
+    s, pr, hd = P["L7_model"], P["propeller"], P["hull_derivatives"]
+    D = s["D_P_m"]
+    ua = U * (1.0 - pr["w_P0_L7"])
+    resistance = 0.5 * rho * s["Lpp_m"] * s["d_m"] * U * U * hd["R0_prime"]
+    a = pr["k0"]
+    b = pr["k1"] * ua / D
+    c = pr["k2"] * (ua / D) ** 2 - resistance / ((1.0 - pr["t_P"]) * rho * D ** 4)
+    return (-b + math.sqrt(b * b - 4.0 * a * c)) / (2.0 * a)
+
+
+def peer_params(P, rho, x_P):
+    """ShipMMG parameter objects from the shared JSON (L7 model)."""
+    from shipmmg.mmg_3dof import Mmg3DofBasicParams, Mmg3DofManeuveringParams
+    s, am, pr, ru, hd = (P["L7_model"], P["added_mass"], P["propeller"], P["rudder"],
+                         P["hull_derivatives"])
+    L, d = s["Lpp_m"], s["d_m"]
+    m = rho * s["displacement_m3"]
+    nd_mass, nd_inertia = 0.5 * rho * L ** 2 * d, 0.5 * rho * L ** 4 * d
+    basic = Mmg3DofBasicParams(
+        L_pp=L, B=s["B_m"], d=d, x_G=s["x_G_m"], D_p=s["D_P_m"], m=m,
+        I_zG=m * (s["k_zz_over_L"] * L) ** 2, A_R=s["A_R_m2"], η=s["D_P_m"] / s["H_R_m"],
+        m_x=am["m_x_prime"] * nd_mass, m_y=am["m_y_prime"] * nd_mass,
+        J_z=am["J_z_prime"] * nd_inertia, f_α=ru["f_alpha"], ϵ=ru["epsilon"], t_R=ru["t_R"],
+        x_R=ru["x_R_prime"] * L, a_H=ru["a_H"], x_H=ru["x_H_prime"] * L,
+        γ_R_minus=ru["gamma_R_betaR_neg"], γ_R_plus=ru["gamma_R_betaR_pos"], l_R=ru["l_R_prime"],
+        κ=ru["kappa"], t_P=pr["t_P"], w_P0=pr["w_P0_L7"], x_P=x_P)
+    man = Mmg3DofManeuveringParams(
+        k_0=pr["k0"], k_1=pr["k1"], k_2=pr["k2"], R_0_dash=hd["R0_prime"],
+        **{f"{k}_dash": hd[k] for k in ("X_vv", "X_vr", "X_rr", "X_vvvv", "Y_v", "Y_r", "Y_vvv",
+                                         "Y_vvr", "Y_vrr", "Y_rrr", "N_v", "N_r", "N_vvv",
+                                         "N_vvr", "N_vrr", "N_rrr")})
+    return basic, man
+
+
+def run_peer(args, P, n_rps, U0, final_heading_deg, reps, rtol, atol, instant_rudder=False,
+             x_P=None, u0=None):
+    """Runs ShipMMG ``reps`` times; returns timings of the simulate call and the metrics."""
+    import numpy as np
+    from shipmmg.mmg_3dof import simulate_mmg_3dof
+    rho = args.rho
+    basic, man = peer_params(P, rho, P["propeller"]["x_P_prime"] if x_P is None else x_P)
+    L = basic.L_pp
+    rate = args.rudder_rate * DEG
+    t_end = args.t_end
+    # The peer takes rudder and rpm as sampled lists and splines them (natural cubic spline).
+    time_list = np.arange(0.0, t_end + 1e-9, args.input_dt)
+    delta = np.full_like(time_list, 35.0 * DEG) if instant_rudder else \
+        np.minimum(rate * time_list, 35.0 * DEG)
+    nps = np.full_like(time_list, n_rps)
+
+    def heading_event(level):
+        f = lambda t, X: X[5] - level  # noqa: E731
+        f.direction = 1.0
+        return f
+
+    stop = heading_event(final_heading_deg * DEG)
+    stop.terminal = True
+    events = [heading_event(0.5 * math.pi), heading_event(math.pi), stop]
+    times, sol = [], None
+    for _ in range(reps):
+        t0 = time.perf_counter()
+        sol = simulate_mmg_3dof(basic, man, time_list, delta, nps,
+                                u0=U0 if u0 is None else u0, v0=0.0, r0=0.0, ρ=rho,
+                                method="RK45", events=events, rtol=rtol, atol=atol)
+        times.append(time.perf_counter() - t0)
+    if sol.status != 1:
+        raise SystemExit(f"ShipMMG did not reach {final_heading_deg} deg within t_end = {t_end} s "
+                         f"({sol.message}); raise --t-end")
+    (t90, t180, tf), (y90, y180, _) = [[e[0] for e in sol.t_events], [e[0] for e in sol.y_events]]
+    out = {"t90_s": float(t90), "t180_s": float(t180), "t_final_s": float(tf),
+           "advance_L": float(y90[3] / L), "transfer_L": float(y90[4] / L),
+           "tactical_diameter_L": float(y180[4] / L), "n_rhs": int(sol.nfev),
+           "n_steps": int(len(sol.t) - 1), "delta_max_deg": None}
+    # steady values over the last 360 deg of heading change
+    tt = np.linspace(0.0, tf, 20001)
+    Y = sol.sol(tt)
+    u, v, r, x, y, psi, dl = Y[0], Y[1], Y[2], Y[3], Y[4], Y[5], Y[6]
+    out["delta_max_deg"] = float(np.max(dl) / DEG)
+    sel = psi >= psi[-1] - 2.0 * math.pi
+    if psi[-1] >= 2.5 * math.pi:
+        A = np.column_stack([2 * x[sel], 2 * y[sel], np.ones(np.count_nonzero(sel))])
+        (xc, yc, c), *_ = np.linalg.lstsq(A, x[sel] ** 2 + y[sel] ** 2, rcond=None)
+        out["steady_diameter_L"] = float(2.0 * math.sqrt(c + xc * xc + yc * yc) / L)
+        U = np.hypot(u[sel], v[sel])
+        out["steady_speed_ratio"] = float(np.mean(U) / U0)
+        out["steady_r_prime"] = float(np.mean(r[sel] * L / U))
+    out["track"] = (tt, x, y)
+    return times, out
+
+
+def vtank_command(args, out_dir):
+    return [args.vtank, "run", args.case, "-o", out_dir, "--plots", "off"] + \
+        [a for s in args.set for a in ("--set", s)]
+
+
+def run_vtank(args, reps):
+    """Runs `vtank run` ``reps`` times (whole process) and reads the turning-circle outputs."""
+    import numpy as np
+    times, folder = [], None
+    out_root = tempfile.mkdtemp(prefix="vtank_cmp_")
+    try:
+        for k in range(reps):
+            out_dir = os.path.join(out_root, f"run{k}")
+            t0 = time.perf_counter()
+            p = subprocess.run(vtank_command(args, out_dir), capture_output=True, text=True)
+            times.append(time.perf_counter() - t0)
+            if p.returncode != 0:
+                raise RuntimeError(f"`{' '.join(vtank_command(args, out_dir))}` failed "
+                                   f"({p.returncode}): {p.stderr.strip()[-800:]}")
+        cands = sorted(glob.glob(os.path.join(out_dir, "*turning*starboard*", "metrics.json"))) \
+            or sorted(glob.glob(os.path.join(out_dir, "*turning*", "metrics.json")))
+        if not cands:
+            raise RuntimeError(f"no turning-circle maneuver in {out_dir}")
+        folder = os.path.dirname(cands[0])
+        with open(cands[0]) as f:
+            doc = json.load(f)
+        names = open(os.path.join(folder, "timeseries.csv")).readline().strip().split(",")
+        data = np.loadtxt(os.path.join(folder, "timeseries.csv"), delimiter=",", skiprows=1,
+                          ndmin=2)
+        ts = {n: data[:, i] for i, n in enumerate(names)}
+        return times, doc, ts, os.path.basename(folder)
+    finally:
+        shutil.rmtree(out_root, ignore_errors=True)
+
+
+def run_vtank_bench(path):
+    """Google-benchmark binary of bench/maneuver: {name: real time in s}."""
+    p = subprocess.run([path, "--benchmark_format=json"], capture_output=True, text=True)
+    if p.returncode != 0:
+        raise RuntimeError(f"{path} failed: {p.stderr[-500:]}")
+    doc = json.loads(p.stdout)
+    scale = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}
+    return {b["name"]: b["real_time"] * scale[b.get("time_unit", "ns")]
+            for b in doc["benchmarks"] if b.get("run_type", "iteration") == "iteration"}
+
+
+def peer_process_times(args, reps):
+    """Wall time of a fresh python3 process that imports ShipMMG and runs the case once."""
+    cmd = [sys.executable, os.path.abspath(__file__), "--worker", "--shipmmg", args.shipmmg,
+           "--params", args.params, "--n-rps", repr(args.n_rps_used), "--u0", repr(args.u0),
+           "--final-heading", repr(args.final_heading_used), "--t-end", repr(args.t_end)]
+    times = []
+    for _ in range(reps):
+        t0 = time.perf_counter()
+        subprocess.run(cmd, check=True, capture_output=True)
+        times.append(time.perf_counter() - t0)
+    return times
+
+
+def ms(ts):
+    return f"{1e3 * min(ts):9.2f} / {1e3 * statistics.median(ts):9.2f}"
+
+
+def vtank_metric(doc, *keys):
+    m = doc.get("metrics", {})
+    L = doc.get("ship", {}).get("L_m")
+    for k in keys:
+        if k in m and isinstance(m[k], (int, float)):
+            return float(m[k])
+        if k.endswith("_L") and k[:-2] + "_m" in m and L:
+            return float(m[k[:-2] + "_m"]) / L
+    return None
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--shipmmg", required=True, help="folder containing the shipmmg package")
+    ap.add_argument("--vtank", default=os.path.join(ROOT, "build", "vtank"))
+    ap.add_argument("--case", default=os.path.join(ROOT, "examples", "01_kvlcc2_turning",
+                                                   "case.toml"))
+    ap.add_argument("--set", action="append", default=[], help="--set passed on to vtank run")
+    ap.add_argument("--vtank-bench", help="optional Google-benchmark binary of bench/maneuver")
+    ap.add_argument("--params", default=default_params())
+    ap.add_argument("--reps", type=int, default=7)
+    ap.add_argument("--rho", type=float, default=1000.0, help="water density [kg/m^3]")
+    ap.add_argument("--u0", type=float, default=None, help="approach speed [m/s] (default: "
+                    "vtank's, else the parameter file's 1.179)")
+    ap.add_argument("--n-rps", type=float, default=None, help="propeller rps (default: vtank's "
+                    "approach rpm, else the self-propulsion point computed here)")
+    ap.add_argument("--rudder-rate", type=float, default=None, help="helm rate [deg/s]")
+    ap.add_argument("--final-heading", type=float, default=None, help="[deg] (default: vtank's)")
+    ap.add_argument("--t-end", type=float, default=900.0)
+    ap.add_argument("--input-dt", type=float, default=0.05,
+                    help="sampling of the rudder/rpm lists handed to the peer [s]")
+    ap.add_argument("--peer-only", action="store_true")
+    ap.add_argument("--json", help="write all figures to this JSON file")
+    ap.add_argument("--worker", action="store_true", help=argparse.SUPPRESS)
+    args = ap.parse_args(argv)
+    if not args.params or not os.path.exists(args.params):
+        ap.error("parameter file not found (--params)")
+    sys.path.insert(0, os.path.abspath(args.shipmmg))
+    with open(args.params) as f:
+        P = json.load(f)
+    if args.rudder_rate is None:
+        args.rudder_rate = P["approach"]["rudder_rate_deg_s_model_L7"]
+    L = P["L7_model"]["Lpp_m"]
+    if args.worker:
+        run_peer(args, P, args.n_rps, args.u0, args.final_heading, 1, 1e-3, 1e-6)
+        return 0
+
+    vt = None
+    if not args.peer_only:
+        try:
+            vt_times, vt_doc, vt_ts, vt_name = run_vtank(args, args.reps)
+            vt = {"times": vt_times, "doc": vt_doc, "ts": vt_ts, "name": vt_name}
+        except (OSError, RuntimeError) as e:
+            print(f"[vtank not run: {e}]\n", file=sys.stderr)
+    if args.u0 is None:
+        args.u0 = float(vt["ts"]["U_mps"][0]) if vt else P["approach"]["U0_model_mps"]
+    n_sp = self_propulsion_rps(P, args.u0, args.rho)
+    n_used = args.n_rps if args.n_rps is not None else \
+        (float(vt["ts"]["n_rps"][0]) if vt and "n_rps" in vt["ts"] else n_sp)
+    final = args.final_heading
+    if final is None:
+        final = float(abs(vt["ts"]["psi_deg"][-1] - vt["ts"]["psi_deg"][0])) if vt else 720.0
+        final = math.floor(final * 1e6) / 1e6  # stay inside vtank's range
+    args.n_rps_used, args.final_heading_used = n_used, final
+
+    print(f"KVLCC2 L7 (Lpp {L} m), 35 deg starboard turning circle to {final:g} deg; "
+          f"U0 = {args.u0:.4g} m/s, helm {args.rudder_rate:g} deg/s, rho = {args.rho:g} kg/m^3")
+    print(f"propeller: n = {n_used:.5g} rps used for both codes (self-propulsion point from the "
+          f"parameter file: {n_sp:.5g} rps; ShipMMG's tests use 17.95 rps)")
+    print(f"peer: ShipMMG from {os.path.abspath(args.shipmmg)}; vtank: "
+          f"{'`' + ' '.join(vtank_command(args, 'OUT')) + '`' if vt else 'not run'}\n")
+
+    pt_tight, peer_tight = run_peer(args, P, n_used, args.u0, final, args.reps, 1e-8, 1e-10)
+    pt_def, peer_def = run_peer(args, P, n_used, args.u0, final, args.reps, 1e-3, 1e-6)
+    pt_proc = peer_process_times(args, max(3, args.reps // 2))
+    # The peer as its own tests set the case up: 17.95 rps, x_P' = -0.69, rudder at 35 deg from
+    # t = 0 (no helm rate), u0 = 2.29 * 0.512 m/s (1.172 m/s); default tolerance.
+    _, peer_own = run_peer(args, P, 17.95, args.u0, final, 1, 1e-3, 1e-6, instant_rudder=True,
+                           x_P=-0.69, u0=2.29 * 0.512)
+    rows = [("ShipMMG, solve_ivp RK45 rtol 1e-8 (converged)", peer_tight),
+            ("ShipMMG, solve_ivp RK45 rtol 1e-3 (its default)", peer_def),
+            ("ShipMMG as in its own tests (17.95 rps, ...)", peer_own)]
+    result = {"case": {"u0_mps": args.u0, "n_rps": n_used, "n_self_propulsion_rps": n_sp,
+                       "final_heading_deg": final, "rudder_rate_degps": args.rudder_rate},
+              "peer": {k: {kk: vv for kk, vv in v.items() if kk != "track"}
+                       for k, v in (("tight", peer_tight), ("default", peer_def),
+                                    ("own_setup", peer_own))}}
+    cols = [("advance_L", "advance [L]"), ("transfer_L", "transfer [L]"),
+            ("tactical_diameter_L", "tactical diam. [L]"),
+            ("steady_diameter_L", "steady diam. [L]"), ("steady_speed_ratio", "U/U0 steady"),
+            ("t90_s", "t(90°) [s]"), ("t180_s", "t(180°) [s]")]
+    vt_row = None
+    if vt:
+        d = vt["doc"]
+        vt_row = {"advance_L": vtank_metric(d, "advance_L"),
+                  "transfer_L": vtank_metric(d, "transfer_L"),
+                  "tactical_diameter_L": vtank_metric(d, "tactical_diameter_L"),
+                  "steady_diameter_L": vtank_metric(d, "steady_turning_diameter_L",
+                                                    "steady_diameter_L"),
+                  "steady_speed_ratio": vtank_metric(d, "steady_speed_ratio"),
+                  "t90_s": vtank_metric(d, "time_to_90_s", "t90_s", "time_to_90deg_s"),
+                  "t180_s": vtank_metric(d, "time_to_180_s", "t180_s", "time_to_180deg_s")}
+        rows.insert(0, (f"vtank ({vt['name']})", vt_row))
+        result["vtank"] = {"metrics": vt_row, "maneuver": vt["name"]}
+    w = 48
+    print("Metrics".ljust(w) + "".join(f"{c[1]:>20}" for c in cols))
+    for name, row in rows:
+        print(name.ljust(w) + "".join(f"{row.get(k):20.4f}" if row.get(k) is not None
+                                      else f"{'-':>20}" for k, _ in cols))
+    if vt_row:
+        print("ShipMMG (converged) - vtank".ljust(w) + "".join(
+            f"{peer_tight[k] - vt_row[k]:+20.4f}" if vt_row.get(k) is not None
+            and peer_tight.get(k) is not None else f"{'-':>20}" for k, _ in cols))
+        import numpy as np
+        ts = vt["ts"]
+        cmd = ts.get("delta_cmd_deg", ts["delta_deg"])
+        t_ord = float(ts["t_s"][np.flatnonzero(np.abs(cmd) > 1e-9)[0]])
+        tt, px, py = peer_tight["track"]
+        sel = (ts["t_s"] >= t_ord) & (ts["t_s"] - t_ord <= tt[-1])
+        tv = ts["t_s"][sel] - t_ord
+        dist = np.hypot(np.interp(tv, tt, px) - (ts["x_m"][sel] - ts["x_m"][sel][0]),
+                        np.interp(tv, tt, py) - (ts["y_m"][sel] - ts["y_m"][sel][0]))
+        print(f"largest distance between the two tracks at equal time: {dist.max() / L:.4f} L")
+        result["track_distance_max_L"] = float(dist.max() / L)
+    print(f"\nShipMMG rudder input after its cubic spline: max {peer_tight['delta_max_deg']:.4f} "
+          "deg (ordered 35 deg)")
+
+    print("\nTimings (this machine, single core)".ljust(w) + "min / median [ms]".rjust(22))
+    timing = [("ShipMMG simulate_mmg_3dof call, rtol 1e-8", pt_tight),
+              ("ShipMMG simulate_mmg_3dof call, rtol 1e-3", pt_def),
+              ("ShipMMG whole process (python3 start, imports)", pt_proc)]
+    if vt:
+        timing.insert(0, ("vtank run, whole process (--plots off)", vt["times"]))
+    bench = {}
+    if args.vtank_bench:
+        try:
+            bench = run_vtank_bench(args.vtank_bench)
+        except (OSError, RuntimeError, ValueError) as e:
+            print(f"[vtank benchmark not run: {e}]", file=sys.stderr)
+    for name, sec in bench.items():
+        timing.insert(1, (f"vtank benchmark {name}", [sec]))
+    for name, t in timing:
+        print(name.ljust(w) + ms(t).rjust(22))
+    result["timings_s"] = {n: {"min": min(t), "median": statistics.median(t), "all": t}
+                           for n, t in timing}
+    ref = min(vt["times"]) if vt else None
+    if vt:
+        print(f"\nspeed ratio, whole process (ShipMMG process / vtank process, min): "
+              f"{min(pt_proc) / ref:.1f}x")
+        inner = [(n, s) for n, s in bench.items() if "turning" in n.lower()]
+        if inner:
+            n, s = inner[0]
+            print(f"speed ratio, simulation only (ShipMMG rtol 1e-8 call / {n}): "
+                  f"{min(pt_tight) / s:.0f}x; (rtol 1e-3 call / {n}): {min(pt_def) / s:.0f}x")
+            result["speed_ratio_simulation_tight"] = min(pt_tight) / s
+        result["speed_ratio_process"] = min(pt_proc) / ref
+    print(f"ShipMMG steps / right-hand sides: rtol 1e-8 {peer_tight['n_steps']} / "
+          f"{peer_tight['n_rhs']}, rtol 1e-3 {peer_def['n_steps']} / {peer_def['n_rhs']}")
+    if args.json:
+        with open(args.json + ".tmp", "w") as f:
+            json.dump(result, f, indent=1)
+        os.replace(args.json + ".tmp", args.json)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
