@@ -136,6 +136,19 @@ class ConstructionTest(unittest.TestCase):
         self.assertGreater(at_zero[0], 0.2)  # hysteresis: the two branches differ at delta = 0
         self.assertLess(at_zero[1], -0.2)
 
+    def test_spiral_from_vtank_table(self):
+        """A steady-state table in metrics.json takes precedence over the time series."""
+        m = self.maneuver("spiral")
+        rows = [[10.0, 0.3], [0.0, 0.2], [-10.0, -0.3], [0.0, -0.2], [10.0, 0.3]]
+        doc = {"table": {"columns": ["delta_deg", "r_prime"], "rows": rows}}
+        branches = construct.spiral(m.ts, m.L, doc)
+        self.assertEqual(branches, [[(10.0, 0.3), (0.0, 0.2), (-10.0, -0.3)],
+                                    [(-10.0, -0.3), (0.0, -0.2), (10.0, 0.3)]])
+        doc = {"table": {"columns": ["delta_deg", "r_degps", "U_mps"],
+                         "rows": [[5.0, 1.0, 0.5]]}}
+        (((d, r),),) = construct.spiral(m.ts, 7.0, doc)
+        self.assertAlmostEqual(r, 1.0 * math.pi / 180.0 * 7.0 / 0.5)
+
     def test_unit_suffixes(self):
         self.assertEqual(report.split_unit("advance_L"), ("advance", "L"))
         self.assertEqual(report.split_unit("yaw_rate_degps"), ("yaw_rate", "°/s"))

@@ -9,7 +9,9 @@ on the output interval to first order. vtank's own metrics.json values remain au
 report prints those.
 """
 
+import csv
 import math
+import os
 
 import numpy as np
 
@@ -213,29 +215,60 @@ def zigzag(ts, events=()):
     return {"t0": t0, "psi0": psi0, "executes": executes, "overshoots": overshoots}
 
 
-def _points_from_doc(doc):
-    """Spiral steady points from metrics.json, if vtank wrote them as a list of objects."""
-    for holder in (doc.get("metrics", {}), doc, doc.get("maneuver", {})):
+def _rows_to_points(rows, L):
+    """(delta_deg, r', branch) from table rows (dicts with unit-suffixed column names)."""
+    if not rows or not isinstance(rows[0], dict):
+        return None
+    keys = list(rows[0])
+    dkey = next((k for k in ("delta_deg", "rudder_angle_deg", "delta_cmd_deg") if k in keys),
+                None) or next((k for k in keys if k.startswith("delta")), None)
+    rkey = next((k for k in ("r_prime", "steady_r_prime", "r_nd") if k in keys), None)
+    if dkey is None:
+        return None
+    out = []
+    for row in rows:
+        if rkey is not None:
+            r = float(row[rkey])
+        elif "r_degps" in row and "U_mps" in row:
+            r = float(row["r_degps"]) * DEG * L / float(row["U_mps"])
+        else:
+            return None
+        out.append((float(row[dkey]), r, row.get("branch")))
+    return out
+
+
+def spiral_table(doc, folder=None):
+    """Rows of the spiral's steady-state table, if vtank wrote one: metrics.json ``table``
+    (``{"columns": [...], "rows": [[...]]}`` or a list of objects), a list of objects under
+    ``steady_points``/``points``, or a CSV ``table.csv``/``spiral.csv``/``steady_points.csv``."""
+    for holder in (doc or {}, (doc or {}).get("metrics", {}), (doc or {}).get("maneuver", {})):
         if not isinstance(holder, dict):
             continue
-        for key in ("steady_points", "points", "spiral_points", "spiral"):
-            pts = holder.get(key)
-            if isinstance(pts, list) and pts and isinstance(pts[0], dict):
-                dkey = next((k for k in pts[0] if k.startswith("delta")), None)
-                rkey = next((k for k in pts[0] if k.startswith("r_prime") or k in ("r_nd", "r'")),
-                            None)
-                if dkey and rkey:
-                    return [(float(p[dkey]), float(p[rkey]), p.get("branch")) for p in pts]
+        for key in ("table", "steady_points", "points", "spiral_points", "spiral"):
+            t = holder.get(key)
+            if isinstance(t, dict) and isinstance(t.get("columns"), list) and \
+                    isinstance(t.get("rows"), list):
+                return [dict(zip(t["columns"], r)) for r in t["rows"]]
+            if isinstance(t, list) and t and isinstance(t[0], dict):
+                return t
+    if folder:
+        for name in ("table.csv", "spiral.csv", "steady_points.csv", "spiral_table.csv"):
+            path = os.path.join(folder, name)
+            if os.path.exists(path):
+                with open(path, newline="", encoding="utf-8") as f:
+                    rows = list(csv.DictReader(f))
+                return [{k: (v if k == "branch" else float(v)) for k, v in r.items()}
+                        for r in rows]
     return None
 
 
-def spiral(ts, L, doc=None, settle_fraction=0.25):
+def spiral(ts, L, doc=None, settle_fraction=0.25, folder=None):
     """Spiral steady points (delta_deg, r') in test order, split into the two sweep branches.
 
     From metrics.json when it lists them, else from the time series: for every hold of the
     commanded rudder angle, the mean of r' = r L / U over the last ``settle_fraction`` of the hold.
     A new branch starts where the sweep direction of delta reverses."""
-    pts = _points_from_doc(doc or {})
+    pts = _rows_to_points(spiral_table(doc, folder), L)
     if pts is None:
         cmd = ts.get("delta_cmd_deg", ts["delta_deg"])
         t = ts["t_s"]

@@ -238,7 +238,7 @@ def speed_drift(m, folder, written):
 
 
 def spiral(m, folder, written):
-    branches = construct.spiral(m.ts, m.L, m.doc)
+    branches = construct.spiral(m.ts, m.L, m.doc, folder=m.folder)
     fig, ax = plt.subplots(figsize=(6.8, 5.2))
     styles = [("o-", "#1f4e79", 4, 3), ("s--", "#c0392b", 7, 2), ("^-.", "#2e8b57", 6, 2),
               ("d:", "#8e44ad", 6, 2)]

@@ -20,7 +20,10 @@ PLOT_CAPTIONS = {"trajectory": "Trajectory with ship outlines and metric constru
 
 
 def split_unit(key):
-    """('advance', 'L') for 'advance_L'; names without a unit suffix are dimensionless."""
+    """('advance', 'L') for 'advance_L'; names without a unit suffix are dimensionless; '_nd'
+    marks a time made non-dimensional with U0/L."""
+    if key.endswith("_nd") and len(key) > 3:
+        return key[:-3] + " (× U₀/L)", "-"
     for suffix, unit in UNIT_SUFFIXES:
         if key.endswith(suffix) and len(key) > len(suffix):
             return key[: -len(suffix)], unit
