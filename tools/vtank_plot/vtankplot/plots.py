@@ -13,6 +13,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.patches import Circle, Polygon  # noqa: E402
+from matplotlib.ticker import MultipleLocator  # noqa: E402
 
 from . import construct  # noqa: E402
 from .outputs import atomic_write_bytes  # noqa: E402
@@ -153,7 +154,7 @@ def _mark_turning(ax, m, L):
                    f"({c['tactical_diameter_m']:.4g} m)", offset=(0, -10))
     if "steady_circle" in c:
         xc, yc, radius = c["steady_circle"]
-        ax.add_patch(Circle((yc, xc), radius, fill=False, ls=":", ec="#2e8b57", lw=1.2, zorder=2,
+        ax.add_patch(Circle((yc, xc), radius, fill=False, ls=(0, (2, 2)), ec="#2e8b57", lw=1.1, zorder=4,
                             label=f"steady circle, D = {2 * radius / L:.2f} L"))
         ax.plot(yc, xc, "+", color="#2e8b57", ms=7)
 
@@ -162,20 +163,27 @@ def _time_axis(ax):
     ax.set_xlabel("time t [s]")
 
 
+def _rudder_lines(ax, ts):
+    t = ts["t_s"]
+    ax.plot(t, ts["delta_deg"], label="rudder angle δ [°]", color="#c0392b")
+    if "delta_cmd_deg" in ts:
+        ax.plot(t, ts["delta_cmd_deg"], "--", lw=0.9, color="#c0392b", alpha=0.6,
+                label="commanded rudder δ_cmd [°]")
+
+
 def heading_rudder(m, folder, written):
+    """Zigzag: heading change and rudder on one axis (the standard zigzag chart) with executes
+    and overshoots marked; otherwise heading change above, rudder angle below."""
     ts = m.ts
     t = ts["t_s"]
     t0 = construct.rudder_order_time(ts, m.events)
     track = construct.Track(ts)
     psi0 = track.at(t0)[2]
     dpsi = (track.psi - psi0) / DEG
-    fig, ax = plt.subplots(figsize=(8.0, 4.4))
-    ax.plot(t, dpsi, label="heading change ψ − ψ₀ [°]", color=TRACK)
-    ax.plot(t, ts["delta_deg"], label="rudder angle δ [°]", color="#c0392b")
-    if "delta_cmd_deg" in ts:
-        ax.plot(t, ts["delta_cmd_deg"], "--", lw=0.9, color="#c0392b", alpha=0.6,
-                label="commanded rudder δ_cmd [°]")
     if m.kind == "zigzag":
+        fig, ax = plt.subplots(figsize=(8.0, 4.6))
+        ax.plot(t, dpsi, label="heading change ψ − ψ₀ [°]", color=TRACK)
+        _rudder_lines(ax, ts)
         z = construct.zigzag(ts, m.events)
         for e in z["executes"]:
             ax.axhline(e["dpsi_deg"], color="#999999", lw=0.6, ls=":")
@@ -188,18 +196,36 @@ def heading_rudder(m, folder, written):
             ax.annotate(f"{ordinal} overshoot\n{o['overshoot_deg']:.2f}°",
                         xy=(o["t"], o["dpsi_deg"]), xytext=(6, 10 if o["dpsi_deg"] > 0 else -22),
                         textcoords="offset points", fontsize=8, color=MARK)
-    elif m.kind == "turning":
-        c = construct.turning(ts, m.events)
-        for deg in (90, 180):
-            if f"t{deg}" in c:
-                ax.axvline(c[f"t{deg}"], color="#777777", lw=0.8, ls="--")
-                ax.annotate(f"{deg}° at {c[f't{deg}']:.4g} s", xy=(c[f"t{deg}"], 0),
-                            xytext=(3, 4), textcoords="offset points", fontsize=8, rotation=90)
-    ax.margins(y=0.2)
-    _time_axis(ax)
-    ax.set_ylabel("angle [°]")
-    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.13), ncol=3, framealpha=0.9)
-    ax.set_title(_title(m, "heading and rudder angle"))
+        ax.margins(y=0.2)
+        _time_axis(ax)
+        ax.set_ylabel("angle [°]")
+        ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.13), ncol=3, framealpha=0.9)
+        ax.set_title(_title(m, "heading and rudder angle"))
+    else:
+        fig, (ax, a2) = plt.subplots(2, 1, figsize=(8.0, 5.4), sharex=True,
+                                     gridspec_kw={"height_ratios": [3, 2]})
+        ax.plot(t, dpsi, color=TRACK)
+        ax.set_ylabel("heading change ψ − ψ₀ [°]")
+        if m.kind == "turning":
+            span = float(np.max(np.abs(dpsi)))
+            if 180.0 <= span <= 1440.0:
+                ax.yaxis.set_major_locator(MultipleLocator(90.0 if span <= 900.0 else 180.0))
+            c = construct.turning(ts, m.events)
+            for deg, marker in ((90, "s"), (180, "D")):
+                if f"t{deg}" in c:
+                    tq = c[f"t{deg}"]
+                    ax.plot(tq, deg * (1 if c["side"] == "starboard" else -1), marker,
+                            color=MARK, ms=5)
+                    ax.annotate(f"{deg}° at t = {tq:.4g} s",
+                                xy=(tq, deg * (1 if c["side"] == "starboard" else -1)),
+                                xytext=(8, -4), textcoords="offset points", fontsize=8,
+                                color=MARK)
+        _rudder_lines(a2, ts)
+        a2.set_ylabel("rudder angle [°]")
+        a2.margins(y=0.15)
+        a2.legend(loc="best", framealpha=0.9)
+        _time_axis(a2)
+        ax.set_title(_title(m, "heading and rudder angle"))
     _save(fig, folder, "heading_rudder", written)
 
 
