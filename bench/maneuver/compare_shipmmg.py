@@ -190,6 +190,10 @@ def peer_process_times(args, reps):
     return times
 
 
+def row_name_dt(name):
+    return name.rsplit("dT", 1)[-1].strip()
+
+
 def ms(ts):
     return f"{1e3 * min(ts):9.2f} / {1e3 * statistics.median(ts):9.2f}"
 
@@ -225,6 +229,7 @@ def main(argv=None):
     ap.add_argument("--t-end", type=float, default=900.0)
     ap.add_argument("--input-dt", type=float, default=0.05,
                     help="sampling of the rudder/rpm lists handed to the peer [s]")
+    ap.add_argument("--mmgdynamics", help="optional second peer: a nikpau/mmgdynamics checkout")
     ap.add_argument("--peer-only", action="store_true")
     ap.add_argument("--json", help="write all figures to this JSON file")
     ap.add_argument("--worker", action="store_true", help=argparse.SUPPRESS)
@@ -276,6 +281,18 @@ def main(argv=None):
     rows = [("ShipMMG, solve_ivp RK45 rtol 1e-8 (converged)", peer_tight),
             ("ShipMMG, solve_ivp RK45 rtol 1e-3 (its default)", peer_def),
             ("ShipMMG as in its own tests (17.95 rps, ...)", peer_own)]
+    md_rows = []
+    if args.mmgdynamics:
+        src = os.path.join(os.path.abspath(args.mmgdynamics), "src")
+        sys.path.insert(0, src if os.path.isdir(src) else os.path.abspath(args.mmgdynamics))
+        import peer_mmgdynamics
+        for dT in (0.1, 0.01):
+            reps = [peer_mmgdynamics.run(P, n_used, args.u0, final, args.rudder_rate, dT,
+                                         rho=args.rho, t_end=args.t_end)
+                    for _ in range(max(1, min(3, args.reps)))]
+            md_rows.append((f"mmgdynamics pstep, explicit Euler dT {dT:g} s", reps[-1][1],
+                            [r[0] for r in reps]))
+        rows += [(name, row) for name, row, _ in md_rows]
     result = {"case": {"u0_mps": args.u0, "n_rps": n_used, "n_self_propulsion_rps": n_sp,
                        "final_heading_deg": final, "rudder_rate_degps": args.rudder_rate},
               "peer": {k: {kk: vv for kk, vv in v.items() if kk != "track"}
@@ -325,6 +342,8 @@ def main(argv=None):
     timing = [("ShipMMG simulate_mmg_3dof call, rtol 1e-8", pt_tight),
               ("ShipMMG simulate_mmg_3dof call, rtol 1e-3", pt_def),
               ("ShipMMG whole process (python3 start, imports)", pt_proc)]
+    timing += [(f"{name.split(',')[0]} loop, dT {row_name_dt(name)}", t)
+               for name, _, t in md_rows]
     if vt:
         timing.insert(0, ("vtank run, whole process (--plots off)", vt["times"]))
     bench = {}
@@ -352,6 +371,11 @@ def main(argv=None):
         result["speed_ratio_process"] = min(pt_proc) / ref
     print(f"ShipMMG steps / right-hand sides: rtol 1e-8 {peer_tight['n_steps']} / "
           f"{peer_tight['n_rhs']}, rtol 1e-3 {peer_def['n_steps']} / {peer_def['n_rhs']}")
+    for name, row, _ in md_rows:
+        print(f"{name}: straight-course u-acceleration at the approach point "
+              f"{row['approach_udot_mps2']:+.5f} m/s^2 (its wake formula gives w_P != w_P0 at "
+              "beta_P = 0)")
+        result.setdefault("mmgdynamics", {})[name] = row
     if args.json:
         with open(args.json + ".tmp", "w") as f:
             json.dump(result, f, indent=1)
