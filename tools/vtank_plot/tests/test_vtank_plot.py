@@ -185,6 +185,9 @@ class CommandTest(unittest.TestCase):
         self.assertIn("| First overshoot | 5 | ° |", md)
         self.assertIn("![turning_35_starboard: Trajectory", md)
         self.assertIn("Not compliant", md)
+        # maneuvers in the case's order (summary.json), not alphabetical
+        self.assertLess(md.index("## turning_35_starboard"), md.index("## zigzag_10_10"))
+        self.assertLess(md.index("## zigzag_10_10"), md.index("## spiral"))
         with open(os.path.join(self.run_dir, "report.html"), encoding="utf-8") as f:
             page = f.read()
         self.assertEqual(page.count("data:image/png;base64,"), 13)  # 4 + 4 + 5 plots inline

@@ -167,7 +167,23 @@ def find_maneuvers(output_dir):
     if not folders:
         raise InputError(f"{_fmt_path(output_dir)}: no maneuver folder with a timeseries.csv "
                          "(expected <output_dir>/<maneuver>/timeseries.csv)")
-    return folders
+    return _in_case_order(output_dir, folders)
+
+
+def _in_case_order(output_dir, folders):
+    """Orders the folders as summary.json lists the maneuvers (the case's order), if it does."""
+    path = os.path.join(output_dir, "summary.json")
+    if not os.path.exists(path):
+        return folders
+    doc = read_json(path)
+    listed = doc.get("maneuvers")
+    if not isinstance(listed, list):
+        return folders
+    names = [m if isinstance(m, str) else m.get("name") if isinstance(m, dict) else None
+             for m in listed]
+    rank = {n: k for k, n in enumerate(names) if isinstance(n, str)}
+    return sorted(folders, key=lambda f: (rank.get(os.path.basename(f), len(rank)),
+                                          os.path.basename(f)))
 
 
 def atomic_write_bytes(path, data):
