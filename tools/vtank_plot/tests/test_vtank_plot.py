@@ -182,7 +182,9 @@ class CommandTest(unittest.TestCase):
         self.assertIn("IMO MSC.137(76) assessment", md)
         self.assertIn("| turning_35_starboard | Tactical diameter | 5.2 | ≤ 5 | L | FAIL |", md)
         self.assertIn("| turning_35_starboard | Advance | 2.6 | ≤ 4.5 | L | PASS |", md)
-        self.assertIn("| First overshoot | 5 | ° |", md)
+        self.assertIn("| First overshoot | 5° |", md)
+        self.assertIn("| Advance | 18.2 m = 2.6 L |", md)
+        self.assertIn("| Draught d | 0.46 m |", md)
         self.assertIn("![turning_35_starboard: Trajectory", md)
         self.assertIn("Not compliant", md)
         # maneuvers in the case's order (summary.json), not alphabetical

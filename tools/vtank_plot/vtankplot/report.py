@@ -5,6 +5,7 @@ import base64
 import html
 import math
 import os
+import re
 
 from .outputs import atomic_write_text
 
@@ -30,9 +31,43 @@ def split_unit(key):
     return key, "-"
 
 
+#: Particulars and approach quantities under their naval-architecture names.
+KNOWN_NAMES = {
+    "name": "Name", "scale": "Scale", "L": "Length between perpendiculars L_pp",
+    "Lpp": "Length between perpendiculars L_pp", "B": "Breadth B", "d": "Draught d",
+    "T": "Draught T", "displacement": "Displacement volume ∇", "x_G": "Centre of gravity x_G "
+    "(forward of midship)", "C_b": "Block coefficient C_b", "D_P": "Propeller diameter D_P",
+    "H_R": "Rudder span H_R", "A_R": "Rudder area A_R", "U0": "Approach speed U₀",
+    "k_zz_over_L": "Yaw radius of gyration k_zz / L", "GM_T": "Metacentric height GM_T",
+    "mass": "Mass m", "rho": "Water density ρ",
+}
+
+
 def pretty(name):
-    text = name.replace("_", " ").strip()
+    if name in KNOWN_NAMES:
+        return KNOWN_NAMES[name]
+    text = re.sub(r"(?<![a-z])to_(\d+)$", r"to_\1°_heading_change", name)
+    text = text.replace("_", " ").strip()
+    if len(text) <= 3:  # a symbol (x_G, d, ...): keep its case
+        return text
     return text[:1].upper() + text[1:]
+
+
+def with_unit(value, unit):
+    text = fmt(value)
+    if unit in ("-", "") or not isinstance(value, (int, float)) or isinstance(value, bool):
+        return text
+    return text + ("°" if unit == "°" else " " + unit)
+
+
+def grouped_rows(items):
+    """[(label, 'value unit = value unit')] with the same quantity in several units (advance_m,
+    advance_L) on one row, in first-seen order."""
+    groups = {}
+    for key, value in items:
+        base, unit = split_unit(key)
+        groups.setdefault(base, []).append(with_unit(value, unit))
+    return [(pretty(base), " = ".join(vals)) for base, vals in groups.items()]
 
 
 def fmt(value):
@@ -141,19 +176,13 @@ def _scalars(table, prefix=""):
 
 
 def _ship_rows(case, ship):
-    rows, seen = [], set()
-    for key, value in ship.items():
-        name, unit = split_unit(key)
-        rows.append((pretty(name), fmt(value), unit))
-        seen.add(key)
+    items = [(k, v) for k, v in ship.items() if isinstance(v, (int, float, str, bool))]
+    seen = {k for k, _ in items}
     case_ship = (case or {}).get("ship")
     if isinstance(case_ship, dict):
-        for key, value in _scalars(case_ship):
-            if key in seen or key.split(".")[-1] in ("format_version",):
-                continue
-            name, unit = split_unit(key)
-            rows.append((pretty(name), fmt(value), unit))
-    return rows
+        items += [(k, v) for k, v in _scalars(case_ship)
+                  if k not in seen and k.split(".")[-1] != "format_version"]
+    return grouped_rows(items)
 
 
 def _approach_rows(maneuvers, case):
@@ -163,20 +192,18 @@ def _approach_rows(maneuvers, case):
     if not isinstance(U0, (int, float)) or U0 <= 0:
         U0 = float(ts["U_mps"][0])
     L = first.L
-    rows = [("Approach speed U₀", f"{U0:.4g} m/s = {U0 / KNOT:.4g} kn", ""),
-            ("Froude number Fn = U₀/√(gL)", f"{U0 / math.sqrt(G * L):.4f}", "-"),
-            ("L / V", f"{L / U0:.4g}", "s")]
+    rows = [("Approach speed U₀", f"{U0:.4g} m/s = {U0 / KNOT:.4g} kn"),
+            ("Froude number Fn = U₀/√(gL)", f"{U0 / math.sqrt(G * L):.4f}"),
+            ("L / U₀", f"{L / U0:.4g} s")]
     if "n_rps" in ts:
         n0 = float(ts["n_rps"][0])
-        rows.append(("Propeller revolutions at approach", f"{n0:.5g} rps = {60 * n0:.5g} rpm",
-                     ""))
+        rows.append(("Propeller revolutions at approach", f"{n0:.5g} 1/s = {60 * n0:.5g} rpm"))
     if "thrust_N" in ts:
-        rows.append(("Thrust at approach", fmt(float(ts["thrust_N"][0])), "N"))
+        rows.append(("Thrust at approach", with_unit(float(ts["thrust_N"][0]), "N")))
     approach = (case or {}).get("approach")
     if isinstance(approach, dict):
-        for key, value in _scalars(approach):
-            name, unit = split_unit(key)
-            rows.append((pretty(name) + " (case)", fmt(value), unit))
+        rows += [(label + " (case file)", value)
+                 for label, value in grouped_rows(list(_scalars(approach)))]
     return rows
 
 
@@ -192,9 +219,9 @@ def build(output_dir, maneuvers, case, plots):
              "east (starboard), heading clockwise; positions of the midship point. Lengths also "
              "in ship lengths L (Lpp).")
     doc.heading(2, "Ship particulars")
-    doc.table(("Quantity", "Value", "Unit"), _ship_rows(case, first.ship))
+    doc.table(("Quantity", "Value"), _ship_rows(case, first.ship))
     doc.heading(2, "Approach condition")
-    doc.table(("Quantity", "Value", "Unit"), _approach_rows(maneuvers, case))
+    doc.table(("Quantity", "Value"), _approach_rows(maneuvers, case))
     doc.heading(2, "IMO MSC.137(76) assessment")
     rows = []
     for m in maneuvers:
@@ -216,15 +243,14 @@ def build(output_dir, maneuvers, case, plots):
              "MSC/Circ.1053; full-load, deep-water, calm conditions at the test speed.")
     for m in maneuvers:
         doc.heading(2, f"{m.name} ({m.kind.replace('_', ' ')})")
-        params = [(pretty(split_unit(k)[0]), fmt(v), split_unit(k)[1])
-                  for k, v in _scalars(m.maneuver) if k not in ("kind",)]
+        params = grouped_rows([(k, v) for k, v in _scalars(m.maneuver) if k not in ("kind",)])
         if params:
             doc.heading(3, "Parameters")
-            doc.table(("Parameter", "Value", "Unit"), params)
+            doc.table(("Parameter", "Value"), params)
         doc.heading(3, "Metrics")
-        rows = [(pretty(split_unit(k)[0]), fmt(v), split_unit(k)[1])
-                for k, v in m.metrics.items() if not isinstance(v, (list, dict))]
-        doc.table(("Metric", "Value", "Unit"), rows)
+        rows = grouped_rows([(k, v) for k, v in m.metrics.items()
+                             if not isinstance(v, (list, dict))])
+        doc.table(("Metric", "Value"), rows)
         if not rows:
             doc.para("No metrics recorded.")
         doc.heading(3, "Plots")
