@@ -93,6 +93,11 @@ public:
     h_old_error_ = 1e-4;
     have_step_ = false;
   }
+  /// Restart with a given first step (> 0; e.g. next_step() before a change of coordinates).
+  void reset(double t, const State &y, double initial_step) {
+    reset(t, y);
+    h_ = initial_step;
+  }
 
   /// Takes one accepted step, never beyond t_limit. Returns false (doing nothing) when
   /// t() == t_limit. Throws RunError when the step collapses or max_steps is exceeded.
@@ -144,7 +149,7 @@ public:
   [[nodiscard]] const State &y_previous() const { return y_previous_; }
   /// dy/dt at (t(), y()).
   [[nodiscard]] const State &dydt() const { return k_[0]; }
-  /// Step size the controller proposes next.
+  /// Step size the controller proposes next (0 before the first step with automatic start).
   [[nodiscard]] double next_step() const { return h_; }
 
   /// Continuous extension on [t_previous(), t()] (4th order, exact at both ends).

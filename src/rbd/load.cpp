@@ -1,0 +1,61 @@
+/// Wrench transfer to the body reference point and load sets (see load.hpp).
+#include "vtank/rbd/load.hpp"
+
+#include "vtank/core/error.hpp"
+
+namespace vtank::rbd {
+
+Vec6 generalized_force(const Wrench &wrench, const Pose &pose) {
+  Vec6 tau;
+  if (wrench.frame == Frame::body) {
+    tau.head<3>() = wrench.force;
+    tau.tail<3>() = wrench.moment + wrench.point.cross(wrench.force);
+    return tau;
+  }
+  // Earth components: moment about O = M_P + (P - O) x F, then rotate into body axes.
+  const Vec3 moment_o = wrench.moment + (wrench.point - pose.position).cross(wrench.force);
+  const Quat to_body = pose.orientation.conjugate();
+  tau.head<3>() = to_body * wrench.force;
+  tau.tail<3>() = to_body * moment_o;
+  return tau;
+}
+
+LoadJacobian numerical_jacobian(const Load &load, double t, const BodyState &state) {
+  LoadJacobian j;
+  for (int k = 0; k < 12; ++k) {
+    const double scale = k < 3   ? std::max(1.0, state.pose.position.norm())
+                         : k < 6 ? 1.0
+                                 : std::max(1.0, state.velocity.norm());
+    const double h = 1e-7 * scale;
+    BodyState plus = state, minus = state;
+    if (k < 6) {
+      Vec6 d = Vec6::Zero();
+      d(k) = h;
+      plus.pose = state.pose.plus(d);
+      minus.pose = state.pose.plus(-d);
+    } else {
+      plus.velocity(k - 6) += h;
+      minus.velocity(k - 6) -= h;
+    }
+    j.col(k) = (generalized_force(load.wrench(t, plus), plus.pose) -
+                generalized_force(load.wrench(t, minus), minus.pose)) /
+               (2.0 * h);
+  }
+  return j;
+}
+
+Load &LoadSet::add(std::unique_ptr<Load> load) {
+  if (!load)
+    throw InputError("LoadSet::add: null load");
+  loads_.push_back(std::move(load));
+  return *loads_.back();
+}
+
+Vec6 LoadSet::total(double t, const BodyState &state) const {
+  Vec6 tau = Vec6::Zero();
+  for (const auto &load : loads_)
+    tau += generalized_force(load->wrench(t, state), state.pose);
+  return tau;
+}
+
+} // namespace vtank::rbd

@@ -1,0 +1,70 @@
+/// Analytic loads (see standard_loads.hpp).
+#include "vtank/rbd/standard_loads.hpp"
+
+#include "vtank/core/error.hpp"
+
+#include <cmath>
+
+namespace vtank::rbd {
+
+Gravity::Gravity(double mass, const Vec3 &cg, double g) : weight_(mass * g), cg_(cg) {
+  if (!(mass > 0.0) || !(g >= 0.0))
+    throw InputError("gravity: mass must be positive and g non-negative");
+}
+
+Wrench Gravity::wrench(double, const BodyState &state) const {
+  // Body components of -W e_Z: no rotation of the point needed.
+  const Vec3 force = state.pose.orientation.conjugate() * Vec3(0.0, 0.0, -weight_);
+  return Wrench::force_at(force, cg_, Frame::body);
+}
+
+Buoyancy::Buoyancy(double volume, const Vec3 &centre, double density, double g)
+    : force_(density * g * volume), centre_(centre) {
+  if (!(volume >= 0.0) || !(density > 0.0) || !(g >= 0.0))
+    throw InputError("buoyancy: volume, density and g must be non-negative");
+}
+
+Wrench Buoyancy::wrench(double, const BodyState &state) const {
+  const Vec3 force = state.pose.orientation.conjugate() * Vec3(0.0, 0.0, force_);
+  return Wrench::force_at(force, centre_, Frame::body);
+}
+
+HydrostaticRestoring::HydrostaticRestoring(const Mat3 &stiffness, double z_equilibrium)
+    : c_(stiffness), z_eq_(z_equilibrium) {
+  if ((c_ - c_.transpose()).norm() > 1e-12 * c_.norm())
+    throw InputError("hydrostatic restoring: stiffness matrix must be symmetric");
+}
+
+Wrench HydrostaticRestoring::wrench(double, const BodyState &state) const {
+  const EulerAngles e = state.pose.euler();
+  const Vec3 restoring = -c_ * Vec3(state.pose.position.z() - z_eq_, e.roll, e.pitch);
+  Wrench w;
+  w.frame = Frame::body;
+  w.force = state.pose.orientation.conjugate() * Vec3(0.0, 0.0, restoring(0));
+  w.moment = Vec3(restoring(1), restoring(2), 0.0);
+  return w;
+}
+
+LinearDamping::LinearDamping(const Mat6 &damping) : d_(damping) {
+  if (!d_.allFinite())
+    throw InputError("linear damping: non-finite damping matrix");
+}
+
+Wrench LinearDamping::wrench(double, const BodyState &state) const {
+  const Vec6 tau = -d_ * state.velocity;
+  return {tau.head<3>(), tau.tail<3>(), Vec3::Zero(), Frame::body};
+}
+
+std::optional<LoadJacobian> LinearDamping::jacobian(double, const BodyState &) const {
+  LoadJacobian j = LoadJacobian::Zero();
+  j.rightCols<6>() = -d_;
+  return j;
+}
+
+FunctionLoad::FunctionLoad(std::string name, Function function)
+    : name_(std::move(name)), function_(std::move(function)) {
+  if (!function_)
+    throw InputError("function load '" + name_ + "': empty function");
+}
+
+} // namespace vtank::rbd
