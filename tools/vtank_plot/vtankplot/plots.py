@@ -71,7 +71,7 @@ def _save(fig, folder, base, written):
     for ext in ("png", "svg"):
         buf = io.BytesIO()
         meta = {"Date": None} if ext == "svg" else {"Software": "vtank_plot"}
-        fig.savefig(buf, format=ext, bbox_inches="tight", metadata=meta)
+        fig.savefig(buf, format=ext, metadata=meta)
         atomic_write_bytes(f"{folder}/{base}.{ext}", buf.getvalue())
     plt.close(fig)
     written.append(base)
@@ -100,7 +100,7 @@ def _dimension(ax, p, q, text, color=MARK, offset=(0, 0), ha="center", rotation=
 def trajectory(m, folder, written):
     track = construct.Track(m.ts)
     L, B = m.L, m.B
-    fig, ax = plt.subplots(figsize=(7.2, 6.6))
+    fig, ax = plt.subplots(figsize=(7.2, 6.6), layout="constrained")
     for k, tq in enumerate(outline_times(track, L)):
         x, y, psi = track.at(tq)
         ax.add_patch(Polygon(outline_in_chart(L, B, x, y, psi), closed=True, fc=HULL_FACE,
@@ -181,7 +181,7 @@ def heading_rudder(m, folder, written):
     psi0 = track.at(t0)[2]
     dpsi = (track.psi - psi0) / DEG
     if m.kind == "zigzag":
-        fig, ax = plt.subplots(figsize=(8.0, 4.6))
+        fig, ax = plt.subplots(figsize=(8.0, 4.6), layout="constrained")
         ax.plot(t, dpsi, label="heading change ψ − ψ₀ [°]", color=TRACK)
         _rudder_lines(ax, ts)
         z = construct.zigzag(ts, m.events)
@@ -202,7 +202,7 @@ def heading_rudder(m, folder, written):
         ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.13), ncol=3, framealpha=0.9)
         ax.set_title(_title(m, "heading and rudder angle"))
     else:
-        fig, (ax, a2) = plt.subplots(2, 1, figsize=(8.0, 5.4), sharex=True,
+        fig, (ax, a2) = plt.subplots(2, 1, figsize=(8.0, 5.4), layout="constrained", sharex=True,
                                      gridspec_kw={"height_ratios": [3, 2]})
         ax.plot(t, dpsi, color=TRACK)
         ax.set_ylabel("heading change ψ − ψ₀ [°]")
@@ -232,7 +232,7 @@ def heading_rudder(m, folder, written):
 def yaw_rate(m, folder, written):
     ts = m.ts
     t = ts["t_s"]
-    fig, (a1, a2) = plt.subplots(2, 1, figsize=(8.0, 5.0), sharex=True)
+    fig, (a1, a2) = plt.subplots(2, 1, figsize=(8.0, 5.0), layout="constrained", sharex=True)
     a1.plot(t, ts["r_degps"], color=TRACK)
     a1.set_ylabel("yaw rate r [°/s]")
     rp = ts["r_degps"] * DEG * m.L / np.maximum(ts["U_mps"], 1e-12)
@@ -246,7 +246,7 @@ def yaw_rate(m, folder, written):
 def speed_drift(m, folder, written):
     ts = m.ts
     t = ts["t_s"]
-    fig, (a1, a2) = plt.subplots(2, 1, figsize=(8.0, 5.4), sharex=True)
+    fig, (a1, a2) = plt.subplots(2, 1, figsize=(8.0, 5.4), layout="constrained", sharex=True)
     a1.plot(t, ts["U_mps"], label="speed U [m/s]", color=TRACK)
     a1.plot(t, ts["u_mps"], "--", label="surge u [m/s]", color="#8e44ad", lw=1.0)
     a1.plot(t, ts["v_mps"], ":", label="sway v (midship) [m/s]", color="#d68910", lw=1.2)
@@ -265,7 +265,7 @@ def speed_drift(m, folder, written):
 
 def spiral(m, folder, written):
     branches = construct.spiral(m.ts, m.L, m.doc, folder=m.folder)
-    fig, ax = plt.subplots(figsize=(6.8, 5.2))
+    fig, ax = plt.subplots(figsize=(6.8, 5.2), layout="constrained")
     styles = [("o-", "#1f4e79", 4, 3), ("s--", "#c0392b", 7, 2), ("^-.", "#2e8b57", 6, 2),
               ("d:", "#8e44ad", 6, 2)]
     for k, br in enumerate(branches):
