@@ -17,7 +17,9 @@ namespace {
 constexpr std::size_t kMaxUniform = std::size_t{1} << 27;
 
 bool is_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f'; }
-bool is_delim(char c) { return is_space(c) || c == '{' || c == '}' || c == '(' || c == ')' || c == ';'; }
+bool is_delim(char c) {
+  return is_space(c) || c == '{' || c == '}' || c == '(' || c == ')' || c == ';';
+}
 
 std::string read_gzip(const std::string &path) {
   gzFile file = gzopen(path.c_str(), "rb");
