@@ -3,15 +3,22 @@
 #include "vtank/core/error.hpp"
 
 #include <algorithm>
+#include <atomic>
 
 namespace vtank::linalg {
 
 CsrMatrix::CsrMatrix(std::shared_ptr<const CsrPattern> pattern)
     : pattern_(std::move(pattern)), values_(static_cast<std::size_t>(pattern_->nnz()), 0.0) {}
 
+void CsrMatrix::touch() const {
+  static std::atomic<std::uint64_t> counter{0};
+  state_ = ++counter;
+  dirty_ = false;
+}
+
 void CsrMatrix::set_zero() {
   std::fill(values_.begin(), values_.end(), 0.0);
-  ++state_;
+  dirty_ = true;
 }
 
 void CsrMatrix::add_face(Index f, double upper, double lower) {
@@ -20,7 +27,7 @@ void CsrMatrix::add_face(Index f, double upper, double lower) {
     values_[static_cast<std::size_t>(u)] += upper;
   if (l >= 0)
     values_[static_cast<std::size_t>(l)] += lower;
-  ++state_;
+  dirty_ = true;
 }
 
 void CsrMatrix::multiply(std::span<const double> x, std::span<double> y) const {

@@ -19,7 +19,7 @@ public:
   [[nodiscard]] const std::shared_ptr<const CsrPattern> &shared_pattern() const { return pattern_; }
   /// Writable values; counts as a modification (state() changes).
   [[nodiscard]] std::span<double> values() {
-    ++state_;
+    dirty_ = true;
     return values_;
   }
   [[nodiscard]] std::span<const double> values() const { return values_; }
@@ -29,7 +29,7 @@ public:
   /// Adds to a(i, i).
   void add_diag(Index i, double v) {
     values_[static_cast<std::size_t>(pattern_->diag_pos(i))] += v;
-    ++state_;
+    dirty_ = true;
   }
   /// Adds a(owner, neighbour) and a(neighbour, owner) of face f (rows that are halo cells skipped).
   void add_face(Index f, double upper, double lower);
@@ -39,14 +39,21 @@ public:
 
   /// y = A x on this rank, x holding owned then halo values (halo values must be current).
   void multiply(std::span<const double> x, std::span<double> y) const;
-  /// Bumped by every non-const access to the values, so solvers know when to refresh PETSc.
-  [[nodiscard]] std::uint64_t state() const { return state_; }
-  void mark_modified() { ++state_; }
+  /// Changed by every modification, unique across all matrices of the process (so a solver
+  /// never mistakes a new matrix at a recycled address for the one it saw last).
+  [[nodiscard]] std::uint64_t state() const {
+    if (dirty_)
+      touch();
+    return state_;
+  }
+  void mark_modified() { dirty_ = true; }
 
 private:
+  void touch() const;
   std::shared_ptr<const CsrPattern> pattern_;
   std::vector<double> values_;
-  std::uint64_t state_ = 0;
+  mutable std::uint64_t state_ = 0;
+  mutable bool dirty_ = true;
 };
 
 } // namespace vtank::linalg

@@ -1,0 +1,101 @@
+#include "vtank/fv/fv_mesh.hpp"
+
+#include "vtank/core/error.hpp"
+
+#include <cmath>
+#include <string>
+
+namespace vtank::fv {
+
+FvMesh::FvMesh(const mesh::PolyMesh &m) : mesh_(&m) {
+  const auto nf = static_cast<std::size_t>(m.n_faces());
+  nbr_.assign(nf, -1);
+  weight_.assign(nf, 1.0);
+  delta_coeff_.assign(nf, 0.0);
+  delta_.assign(nf, Vec3::Zero());
+  correction_.assign(nf, Vec3::Zero());
+  for (Index f = 0; f < m.n_internal_faces(); ++f) {
+    coupled_.push_back(f);
+    nbr_[uz(f)] = m.neighbour(f);
+  }
+  for (Index p = 0; p < static_cast<Index>(m.patches().size()); ++p) {
+    if (!is_coupled_patch(p))
+      continue;
+    const auto &patch = m.patches()[uz(p)];
+    for (Index f = patch.start; f < patch.end(); ++f) {
+      coupled_.push_back(f);
+      nbr_[uz(f)] = m.halo_cell(f);
+    }
+  }
+  for (Index f = 0; f < m.n_faces(); ++f) {
+    const Vec3 &s = m.face_area(f);
+    const Vec3 &xf = m.face_centre(f);
+    const Vec3 &xp = m.cell_centre(m.owner(f));
+    const Index n = nbr_[uz(f)];
+    const Vec3 d = n >= 0 ? Vec3(m.cell_centre(n) - xp) : Vec3(xf - xp);
+    const double ds = d.dot(s);
+    if (!(ds > 0.0)) {
+      throw InputError("face " + std::to_string(f) + " of cell " + std::to_string(m.owner(f)) +
+                       ": cell-centre distance is not positive along the face normal "
+                       "(inverted or degenerate cell)");
+    }
+    const double s2 = s.squaredNorm();
+    delta_[uz(f)] = d;
+    delta_coeff_[uz(f)] = std::sqrt(s2) / ds;
+    correction_[uz(f)] = s - d * (s2 / ds);
+    if (n >= 0) {
+      const double own = std::abs(s.dot(xf - xp));
+      const double nei = std::abs(s.dot(m.cell_centre(n) - xf));
+      weight_[uz(f)] = nei / (own + nei);
+    }
+  }
+  // Global matrix rows: contiguous per rank in rank order; halo rows from their owners.
+  const auto &comm = m.halo().comm();
+  const std::int64_t mine = m.n_cells();
+  const auto counts = comm.allgatherv(std::span<const std::int64_t>(&mine, 1));
+  std::int64_t start = 0;
+  for (int r = 0; r < comm.rank(); ++r)
+    start += counts[static_cast<std::size_t>(r)];
+  std::vector<double> rows(uz(m.n_total_cells()), -1.0);
+  for (Index c = 0; c < m.n_cells(); ++c)
+    rows[uz(c)] = static_cast<double>(start + c);
+  exchange(rows, 1);
+  row_of_.resize(rows.size());
+  for (std::size_t c = 0; c < rows.size(); ++c)
+    row_of_[c] = static_cast<std::int64_t>(rows[c]);
+}
+
+bool FvMesh::is_coupled_patch(Index p) const { return mesh_->patches()[uz(p)].type == "processor"; }
+
+bool FvMesh::is_empty_patch(Index p) const { return mesh_->patches()[uz(p)].type == "empty"; }
+
+double FvMesh::global_sum(double v) const { return mesh_->halo().comm().sum(v); }
+
+void FvMesh::exchange(std::span<double> data, int n_components) const {
+  if (!mesh_->halo().empty())
+    mesh_->halo().exchange(data, n_components);
+}
+
+const std::shared_ptr<const linalg::CsrPattern> &FvMesh::pattern() const {
+  if (!pattern_) {
+    std::vector<Index> o, n;
+    o.reserve(coupled_.size());
+    n.reserve(coupled_.size());
+    for (Index f : coupled_) {
+      o.push_back(mesh_->owner(f));
+      n.push_back(nbr_[uz(f)]);
+    }
+    linalg::RowLayout layout;
+    const auto &comm = mesh_->halo().comm();
+    layout.comm = comm.is_serial() ? MPI_COMM_SELF : comm.mpi_comm();
+    layout.row_start = mesh_->n_cells() > 0 ? row_of_[0] : 0;
+    layout.n_global = comm.sum(static_cast<std::int64_t>(mesh_->n_cells()));
+    for (Index c = mesh_->n_cells(); c < mesh_->n_total_cells(); ++c) {
+      layout.halo_global.push_back(row_of_[uz(c)]);
+    }
+    pattern_ = std::make_shared<linalg::CsrPattern>(mesh_->n_cells(), o, n, std::move(layout));
+  }
+  return pattern_;
+}
+
+} // namespace vtank::fv

@@ -1,0 +1,61 @@
+#pragma once
+/// Finite-volume view of a PolyMesh: interpolation weights, delta coefficients and
+/// non-orthogonal correction vectors (Jasak 1996, over-relaxed decomposition), the coupled
+/// (internal + processor) faces and the global matrix numbering.
+#include "vtank/linalg/csr_pattern.hpp"
+#include "vtank/mesh/poly_mesh.hpp"
+
+#include <memory>
+#include <span>
+#include <vector>
+
+namespace vtank::fv {
+
+/// Geometry derived once per mesh (or mesh motion) for the FV operators. For every face f:
+///  - the cell across it, nbr(f): neighbour, halo cell (processor faces) or -1 (boundary);
+///  - d_f = x_N − x_P (x_f − x_P on boundary faces), delta_coeff(f) = 1/(n·d) [1/m];
+///  - the over-relaxed split S_f = d_f |S_f|²/(d_f·S_f) + k_f, k_f = correction vector [m²];
+///  - weight(f): linear-interpolation weight of the owner, |S·(x_N − x_f)|/(|S·(x_f − x_P)| +
+///    |S·(x_N − x_f)|) (1 on boundary faces).
+class FvMesh {
+public:
+  explicit FvMesh(const mesh::PolyMesh &mesh);
+
+  [[nodiscard]] const mesh::PolyMesh &mesh() const { return *mesh_; }
+  [[nodiscard]] Index n_cells() const { return mesh_->n_cells(); }
+  [[nodiscard]] Index n_total_cells() const { return mesh_->n_total_cells(); }
+  /// Internal faces followed by processor-patch faces: the faces between two cells.
+  [[nodiscard]] std::span<const Index> coupled_faces() const { return coupled_; }
+  [[nodiscard]] Index nbr(Index f) const { return nbr_[uz(f)]; }
+  [[nodiscard]] double weight(Index f) const { return weight_[uz(f)]; }
+  [[nodiscard]] double delta_coeff(Index f) const { return delta_coeff_[uz(f)]; }
+  [[nodiscard]] const Vec3 &delta(Index f) const { return delta_[uz(f)]; }
+  [[nodiscard]] const Vec3 &correction(Index f) const { return correction_[uz(f)]; }
+  [[nodiscard]] Vec3 normal(Index f) const {
+    return mesh_->face_area(f) / mesh_->face_area_magnitude(f);
+  }
+  /// True for patches whose faces are coupled to halo cells (type "processor").
+  [[nodiscard]] bool is_coupled_patch(Index p) const;
+  /// True for "empty" patches (2-D front/back): no flux, no condition.
+  [[nodiscard]] bool is_empty_patch(Index p) const;
+
+  /// Matrix pattern over owned cells with coupled faces in coupled_faces() order.
+  [[nodiscard]] const std::shared_ptr<const linalg::CsrPattern> &pattern() const;
+  /// Global matrix row of local cell c (contiguous per rank, rank order).
+  [[nodiscard]] std::int64_t matrix_row(Index c) const { return row_of_[uz(c)]; }
+  /// Sum over all ranks.
+  [[nodiscard]] double global_sum(double v) const;
+  /// Fills halo cells of a field of n_components doubles per cell (no-op in serial).
+  void exchange(std::span<double> data, int n_components) const;
+
+private:
+  static std::size_t uz(Index i) { return static_cast<std::size_t>(i); }
+  const mesh::PolyMesh *mesh_;
+  std::vector<Index> coupled_, nbr_;
+  std::vector<double> weight_, delta_coeff_;
+  std::vector<Vec3> delta_, correction_;
+  std::vector<std::int64_t> row_of_;
+  mutable std::shared_ptr<const linalg::CsrPattern> pattern_;
+};
+
+} // namespace vtank::fv

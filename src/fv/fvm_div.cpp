@@ -1,0 +1,82 @@
+#include "vtank/core/error.hpp"
+#include "vtank/fv/fvm.hpp"
+
+#include <algorithm>
+
+namespace vtank::fvm {
+namespace {
+
+std::size_t uz(Index i) { return static_cast<std::size_t>(i); }
+
+double component(double v, int) { return v; }
+double component(const Vec3 &v, int k) { return v[k]; }
+double grad_dot(const Vec3 &g, int, const Vec3 &d) { return g.dot(d); }
+double grad_dot(const Mat3 &g, int k, const Vec3 &d) { return g.row(k).dot(d); }
+
+} // namespace
+
+template <class T>
+FvMatrix<T> div(const fv::FaceScalars &flux, VolField<T> &psi, const fv::ConvectionScheme &scheme,
+                const fv::GradientScheme &gradient) {
+  const auto &fv = psi.fv_mesh();
+  const auto &m = fv.mesh();
+  if (flux.size() != uz(m.n_faces()))
+    throw RunError("fvm::div: face flux has the wrong size");
+  FvMatrix<T> a(psi);
+  std::vector<fv::Gradient<T>> g;
+  if (scheme.needs_gradient())
+    g = fv::gradient(psi, gradient);
+  const auto faces = fv.coupled_faces();
+  const auto &x = psi.values();
+  constexpr int nc = fv::FieldTraits<T>::n_components;
+  for (std::size_t i = 0; i < faces.size(); ++i) {
+    const Index f = faces[i], o = m.owner(f), n = fv.nbr(f);
+    const double F = flux[uz(f)];
+    const bool n_owned = n < m.n_cells();
+    a.diag[uz(o)] += std::max(F, 0.0);
+    a.upper[i] += std::min(F, 0.0);
+    if (n_owned) {
+      a.diag[uz(n)] -= std::min(F, 0.0);
+      a.lower[i] -= std::max(F, 0.0);
+    }
+    const bool from_owner = F >= 0.0;
+    const Index c = from_owner ? o : n, d = from_owner ? n : o;
+    const Vec3 &xf = m.face_centre(f);
+    const Vec3 dcd = m.cell_centre(d) - m.cell_centre(c);
+    T corr{};
+    for (int k = 0; k < nc; ++k) {
+      fv::FaceStencil s;
+      s.phi_c = component(x[uz(c)], k);
+      s.phi_d = component(x[uz(d)], k);
+      s.w_c = from_owner ? fv.weight(f) : 1.0 - fv.weight(f);
+      if (!g.empty()) {
+        s.grad_c_cd = grad_dot(g[uz(c)], k, dcd);
+        s.grad_c_f = grad_dot(g[uz(c)], k, xf - m.cell_centre(c));
+        s.grad_d_f = grad_dot(g[uz(d)], k, xf - m.cell_centre(d));
+      }
+      fv::FieldTraits<T>::set_component(corr, k, F * scheme.correction(s));
+    }
+    a.source[uz(o)] -= corr;
+    if (n_owned)
+      a.source[uz(n)] += corr;
+  }
+  for (Index p = 0; p < static_cast<Index>(m.patches().size()); ++p) {
+    if (fv.is_coupled_patch(p) || fv.is_empty_patch(p))
+      continue;
+    const auto &patch = m.patches()[uz(p)];
+    for (Index f = patch.start; f < patch.end(); ++f) {
+      const auto &cf = psi.coeffs(f);
+      const double F = flux[uz(f)];
+      a.boundary_diag[uz(m.owner(f))] += F * cf.vi;
+      a.source[uz(m.owner(f))] -= F * cf.vb;
+    }
+  }
+  return a;
+}
+
+template FvMatrix<double> div(const fv::FaceScalars &, VolField<double> &,
+                              const fv::ConvectionScheme &, const fv::GradientScheme &);
+template FvMatrix<Vec3> div(const fv::FaceScalars &, VolField<Vec3> &, const fv::ConvectionScheme &,
+                            const fv::GradientScheme &);
+
+} // namespace vtank::fvm

@@ -1,0 +1,119 @@
+#include "vtank/core/error.hpp"
+#include "vtank/fv/fvm.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace vtank::fv {
+
+LaplacianScheme LaplacianScheme::parse(std::string_view spec, std::string_view gradient_spec) {
+  LaplacianScheme s;
+  s.gradient = GradientScheme::parse(gradient_spec);
+  std::istringstream in{std::string(spec)};
+  std::string name, rest;
+  in >> name;
+  if (name == "corrected")
+    s.correction = Correction::corrected;
+  else if (name == "uncorrected")
+    s.correction = Correction::uncorrected;
+  else if (name == "limited" && (in >> s.limit) && s.limit >= 0.0 && s.limit <= 1.0) {
+    s.correction = Correction::limited;
+  } else {
+    throw InputError("unknown laplacian scheme '" + std::string(spec) +
+                     "' (valid: corrected, uncorrected, limited <psi in [0, 1]>)");
+  }
+  if (in >> rest)
+    throw InputError("laplacian scheme '" + std::string(spec) + "': extra words");
+  return s;
+}
+
+} // namespace vtank::fv
+
+namespace vtank::fvm {
+namespace {
+
+std::size_t uz(Index i) { return static_cast<std::size_t>(i); }
+double magnitude(double v) { return std::abs(v); }
+double magnitude(const Vec3 &v) { return v.norm(); }
+
+template <class T>
+FvMatrix<T> laplacian_impl(const std::function<double(Index)> &gamma, VolField<T> &psi,
+                           const fv::LaplacianScheme &scheme) {
+  const auto &fv = psi.fv_mesh();
+  const auto &m = fv.mesh();
+  FvMatrix<T> a(psi);
+  const bool correct = scheme.correction != fv::LaplacianScheme::Correction::uncorrected;
+  std::vector<fv::Gradient<T>> g;
+  if (correct)
+    g = fv::gradient(psi, scheme.gradient);
+  const double lambda = scheme.correction == fv::LaplacianScheme::Correction::limited
+                            ? (scheme.limit >= 1.0 ? 1e300 : scheme.limit / (1.0 - scheme.limit))
+                            : 1e300;
+  const auto faces = fv.coupled_faces();
+  const auto &x = psi.values();
+  for (std::size_t i = 0; i < faces.size(); ++i) {
+    const Index f = faces[i], o = m.owner(f), n = fv.nbr(f);
+    const double gf = gamma(f);
+    const double coef = gf * m.face_area_magnitude(f) * fv.delta_coeff(f);
+    a.upper[i] += coef;
+    a.lower[i] += coef;
+    a.diag[uz(o)] -= coef;
+    const bool n_owned = n < m.n_cells();
+    if (n_owned)
+      a.diag[uz(n)] -= coef;
+    if (!correct)
+      continue;
+    const double w = fv.weight(f);
+    const fv::Gradient<T> gface = w * g[uz(o)] + (1.0 - w) * g[uz(n)];
+    T corr = gf * fv::dot_grad(gface, fv.correction(f));
+    const double orth = magnitude(T(coef * (x[uz(n)] - x[uz(o)])));
+    const double cm = magnitude(corr);
+    if (cm > lambda * orth)
+      corr = T(corr * (lambda * orth / cm));
+    a.source[uz(o)] -= corr;
+    if (n_owned)
+      a.source[uz(n)] += corr;
+  }
+  for (Index p = 0; p < static_cast<Index>(m.patches().size()); ++p) {
+    if (fv.is_coupled_patch(p) || fv.is_empty_patch(p))
+      continue;
+    const auto &patch = m.patches()[uz(p)];
+    for (Index f = patch.start; f < patch.end(); ++f) {
+      const Index o = m.owner(f);
+      const auto &c = psi.coeffs(f);
+      const double gs = gamma(f) * m.face_area_magnitude(f);
+      a.boundary_diag[uz(o)] += gs * c.gi;
+      a.source[uz(o)] -= gs * c.gb;
+      if (correct && c.fraction > 0.0) {
+        a.source[uz(o)] -= gamma(f) * c.fraction * fv::dot_grad(g[uz(o)], fv.correction(f));
+      }
+    }
+  }
+  return a;
+}
+
+} // namespace
+
+template <class T>
+FvMatrix<T> laplacian(double gamma, VolField<T> &psi, const fv::LaplacianScheme &scheme) {
+  return laplacian_impl<T>([gamma](Index) { return gamma; }, psi, scheme);
+}
+
+template <class T>
+FvMatrix<T> laplacian(const std::vector<double> &gamma_faces, VolField<T> &psi,
+                      const fv::LaplacianScheme &scheme) {
+  if (gamma_faces.size() != static_cast<std::size_t>(psi.fv_mesh().mesh().n_faces())) {
+    throw RunError("fvm::laplacian: face diffusivity has the wrong size");
+  }
+  return laplacian_impl<T>([&gamma_faces](Index f) { return gamma_faces[uz(f)]; }, psi, scheme);
+}
+
+template FvMatrix<double> laplacian(double, VolField<double> &, const fv::LaplacianScheme &);
+template FvMatrix<Vec3> laplacian(double, VolField<Vec3> &, const fv::LaplacianScheme &);
+template FvMatrix<double> laplacian(const std::vector<double> &, VolField<double> &,
+                                    const fv::LaplacianScheme &);
+template FvMatrix<Vec3> laplacian(const std::vector<double> &, VolField<Vec3> &,
+                                  const fv::LaplacianScheme &);
+
+} // namespace vtank::fvm

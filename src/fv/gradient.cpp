@@ -1,0 +1,194 @@
+#include "vtank/fv/gradient.hpp"
+
+#include "vtank/core/error.hpp"
+
+#include <Eigen/LU>
+
+#include <algorithm>
+#include <limits>
+#include <sstream>
+
+namespace vtank::fv {
+namespace {
+
+std::size_t uz(Index i) { return static_cast<std::size_t>(i); }
+
+/// Face partner position and value for the gradient stencils: coupled faces use the neighbour
+/// cell, boundary faces their face centre and value.
+struct Partner {
+  Vec3 x;
+  double value;
+};
+
+template <class F>
+void for_each_partner(const FvMesh &fv, Index f, std::span<const double> cells,
+                      std::span<const double> boundary, F &&fn) {
+  const auto &m = fv.mesh();
+  const Index n = fv.nbr(f);
+  const Index o = m.owner(f);
+  if (n >= 0) {
+    fn(o, Partner{m.cell_centre(n), cells[uz(n)]});
+    if (n < m.n_cells())
+      fn(n, Partner{m.cell_centre(o), cells[uz(o)]});
+  } else {
+    fn(o, Partner{m.face_centre(f), boundary[uz(f - m.n_internal_faces())]});
+  }
+}
+
+void gauss_linear(const FvMesh &fv, std::span<const double> cells, std::span<const double> boundary,
+                  std::vector<Vec3> &g) {
+  const auto &m = fv.mesh();
+  for (Index f = 0; f < m.n_faces(); ++f) {
+    const Index o = m.owner(f), n = fv.nbr(f);
+    double phi_f = 0.0;
+    if (n >= 0) {
+      const double w = fv.weight(f);
+      phi_f = w * cells[uz(o)] + (1.0 - w) * cells[uz(n)];
+    } else {
+      phi_f = boundary[uz(f - m.n_internal_faces())];
+    }
+    const Vec3 flux = phi_f * m.face_area(f);
+    g[uz(o)] += flux;
+    if (n >= 0 && n < m.n_cells())
+      g[uz(n)] -= flux;
+  }
+  for (Index c = 0; c < m.n_cells(); ++c)
+    g[uz(c)] /= m.cell_volume(c);
+}
+
+void least_squares(const FvMesh &fv, std::span<const double> cells,
+                   std::span<const double> boundary, std::vector<Vec3> &g) {
+  const auto &m = fv.mesh();
+  std::vector<Mat3> gram(uz(m.n_cells()), Mat3::Zero());
+  for (Index f = 0; f < m.n_faces(); ++f) {
+    for_each_partner(fv, f, cells, boundary, [&](Index c, const Partner &p) {
+      const Vec3 d = p.x - m.cell_centre(c);
+      const double w = 1.0 / d.squaredNorm();
+      gram[uz(c)] += w * d * d.transpose();
+      g[uz(c)] += w * (p.value - cells[uz(c)]) * d;
+    });
+  }
+  for (Index c = 0; c < m.n_cells(); ++c)
+    g[uz(c)] = gram[uz(c)].inverse() * g[uz(c)];
+}
+
+void limit(const FvMesh &fv, std::span<const double> cells, std::span<const double> boundary,
+           const GradientScheme &s, std::vector<Vec3> &g) {
+  const auto &m = fv.mesh();
+  const double expand = s.k > 0.0 ? 1.0 / s.k - 1.0 : std::numeric_limits<double>::infinity();
+  if (s.k <= 0.0)
+    return;
+  std::vector<double> lim(uz(m.n_cells()), 1.0);
+  auto apply = [&](Index c, double extrapolated, double lo, double hi) {
+    const double range = hi - lo;
+    hi += expand * range;
+    lo -= expand * range;
+    const double max_d = hi - cells[uz(c)], min_d = lo - cells[uz(c)];
+    double r = 1.0;
+    if (extrapolated > max_d + 1e-300)
+      r = max_d / extrapolated;
+    else if (extrapolated < min_d - 1e-300)
+      r = min_d / extrapolated;
+    lim[uz(c)] = std::min(lim[uz(c)], std::max(r, 0.0));
+  };
+  if (s.limiter == GradientScheme::Limiter::cell) {
+    std::vector<double> lo(cells.begin(), cells.begin() + m.n_cells());
+    std::vector<double> hi = lo;
+    for (Index f = 0; f < m.n_faces(); ++f) {
+      for_each_partner(fv, f, cells, boundary, [&](Index c, const Partner &p) {
+        lo[uz(c)] = std::min(lo[uz(c)], p.value);
+        hi[uz(c)] = std::max(hi[uz(c)], p.value);
+      });
+    }
+    for (Index f = 0; f < m.n_faces(); ++f) {
+      for (Index c : {m.owner(f), fv.nbr(f)}) {
+        if (c < 0 || c >= m.n_cells())
+          continue;
+        apply(c, g[uz(c)].dot(m.face_centre(f) - m.cell_centre(c)), lo[uz(c)], hi[uz(c)]);
+      }
+    }
+  } else {
+    for (Index f = 0; f < m.n_faces(); ++f) {
+      for_each_partner(fv, f, cells, boundary, [&](Index c, const Partner &p) {
+        const double a = cells[uz(c)];
+        apply(c, g[uz(c)].dot(m.face_centre(f) - m.cell_centre(c)), std::min(a, p.value),
+              std::max(a, p.value));
+      });
+    }
+  }
+  for (Index c = 0; c < m.n_cells(); ++c)
+    g[uz(c)] *= lim[uz(c)];
+}
+
+} // namespace
+
+GradientScheme GradientScheme::parse(std::string_view spec) {
+  std::istringstream in{std::string(spec)};
+  std::string first, method;
+  in >> first;
+  GradientScheme s;
+  auto fail = [&]() -> GradientScheme {
+    throw InputError("unknown gradient scheme '" + std::string(spec) +
+                     "' (valid: gauss_linear, least_squares, cell_limited <method> <k>, "
+                     "face_limited <method> <k>)");
+  };
+  if (first == "cell_limited" || first == "face_limited") {
+    s.limiter = first == "cell_limited" ? Limiter::cell : Limiter::face;
+    if (!(in >> method >> s.k) || s.k < 0.0 || s.k > 1.0)
+      return fail();
+  } else {
+    method = first;
+  }
+  std::string rest;
+  if (in >> rest)
+    return fail();
+  if (method == "gauss_linear")
+    s.method = Method::gauss_linear;
+  else if (method == "least_squares")
+    s.method = Method::least_squares;
+  else
+    return fail();
+  return s;
+}
+
+std::vector<Vec3> gradient_of(const FvMesh &fv, std::span<const double> cells,
+                              std::span<const double> boundary, const GradientScheme &s) {
+  std::vector<Vec3> g(uz(fv.n_total_cells()), Vec3::Zero());
+  if (s.method == GradientScheme::Method::gauss_linear)
+    gauss_linear(fv, cells, boundary, g);
+  else
+    least_squares(fv, cells, boundary, g);
+  if (s.limiter != GradientScheme::Limiter::none)
+    limit(fv, cells, boundary, s, g);
+  fv.exchange(std::span<double>(g.data()->data(), g.size() * 3), 3);
+  return g;
+}
+
+template <>
+std::vector<Vec3> gradient<double>(const VolField<double> &phi, const GradientScheme &s) {
+  const auto &m = phi.fv_mesh().mesh();
+  std::vector<double> b(uz(m.n_boundary_faces()));
+  for (Index f = m.n_internal_faces(); f < m.n_faces(); ++f) {
+    b[uz(f - m.n_internal_faces())] = phi.boundary_value(f);
+  }
+  return gradient_of(phi.fv_mesh(), phi.values(), b, s);
+}
+
+template <> std::vector<Mat3> gradient<Vec3>(const VolField<Vec3> &u, const GradientScheme &s) {
+  const auto &m = u.fv_mesh().mesh();
+  std::vector<Mat3> g(u.values().size(), Mat3::Zero());
+  std::vector<double> cells(u.values().size()), b(uz(m.n_boundary_faces()));
+  for (int k = 0; k < 3; ++k) {
+    for (std::size_t c = 0; c < cells.size(); ++c)
+      cells[c] = u.values()[c][k];
+    for (Index f = m.n_internal_faces(); f < m.n_faces(); ++f) {
+      b[uz(f - m.n_internal_faces())] = u.boundary_value(f)[k];
+    }
+    const auto gk = gradient_of(u.fv_mesh(), cells, b, s);
+    for (std::size_t c = 0; c < cells.size(); ++c)
+      g[c].row(k) = gk[c].transpose();
+  }
+  return g;
+}
+
+} // namespace vtank::fv

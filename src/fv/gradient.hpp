@@ -1,0 +1,36 @@
+#pragma once
+/// Cell gradients: Gauss with linear interpolation, least squares; optional cell or face limiter.
+#include "vtank/fv/vol_field.hpp"
+
+#include <string_view>
+
+namespace vtank::fv {
+
+/// Gradient scheme, read from names as in OpenFOAM's gradSchemes:
+///   "gauss_linear" | "least_squares" | "cell_limited <method> <k>" | "face_limited <method> <k>"
+/// k ∈ [0, 1]: 1 = strict bounding (Barth–Jespersen), 0 = unlimited.
+/// Gauss: (∇φ)_P = Σ_f φ_f S_f / V_P with φ_f = w φ_P + (1 − w) φ_N (exact for linear φ on
+/// parallelepipeds only). Least squares: minimises Σ |d|⁻² (φ_N − φ_P − ∇φ_P·d)² over face
+/// neighbours and boundary faces — exact for linear φ on any mesh.
+struct GradientScheme {
+  enum class Method { gauss_linear, least_squares };
+  enum class Limiter { none, cell, face };
+  Method method = Method::least_squares;
+  Limiter limiter = Limiter::none;
+  double k = 1.0;
+
+  /// Parses a scheme name; InputError listing the valid forms otherwise.
+  [[nodiscard]] static GradientScheme parse(std::string_view spec);
+};
+
+/// Gradient of a scalar (Vec3 per cell) or vector field (Mat3 per cell, row i = ∇ u_i), sized
+/// n_total_cells() with halo cells exchanged. The field's boundary values must be current.
+template <class T>
+[[nodiscard]] std::vector<Gradient<T>> gradient(const VolField<T> &phi, const GradientScheme &s);
+
+/// Component core: cell values (n_total_cells) and boundary-face values (n_boundary_faces).
+[[nodiscard]] std::vector<Vec3> gradient_of(const FvMesh &fv, std::span<const double> cells,
+                                            std::span<const double> boundary,
+                                            const GradientScheme &s);
+
+} // namespace vtank::fv
