@@ -101,7 +101,7 @@ void register_builtin_maneuvers(Registry<Maneuver> &registry) {
         .unit("s")
         .non_negative()
         .defaults(0.0)
-        .doc("time per angle; 0 = 30 L/U0");
+        .doc("time per angle; 0 = 60 L/U0");
     registry.add<Spiral>("spiral", s.doc(), s, [](const ManeuverInput &in) {
       return std::make_shared<Spiral>(SpiralParams{in.common(), in.rudder_angles, in.hold_time});
     });
@@ -128,7 +128,7 @@ void register_builtin_maneuvers(Registry<Maneuver> &registry) {
         .unit("s")
         .non_negative()
         .defaults(0.0)
-        .doc("turning time before the pull-out; 0 = 30 L/U0");
+        .doc("turning time before the pull-out; 0 = 60 L/U0");
     s.number("pull_out_time", &ManeuverInput::pull_out_time)
         .unit("s")
         .non_negative()

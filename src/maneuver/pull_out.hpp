@@ -18,7 +18,7 @@ struct PullOutParams {
   ManeuverCommon common;
   double rudder_angle = 20.0 * 3.14159265358979323846 / 180.0;
   std::string side = "starboard";
-  double turn_time = 0.0;     ///< s of turning before the pull-out; 0 = 30 L/U0
+  double turn_time = 0.0;     ///< s of turning before the pull-out; 0 = 60 L/U0
   double pull_out_time = 0.0; ///< s after the rudder returns; 0 = 40 L/U0
 };
 

@@ -73,7 +73,7 @@ Spiral::Spiral(SpiralParams params) : p_(std::move(params)) {
 ManeuverResult Spiral::run(const Ship &ship, const SimulationOptions &options) const {
   const Approach ap = make_approach(ship, p_.common);
   const double L = ship.particulars.L;
-  const double hold = p_.hold_time > 0.0 ? p_.hold_time : 30.0 * L / ap.U0;
+  const double hold = p_.hold_time > 0.0 ? p_.hold_time : 60.0 * L / ap.U0;
   SimulationOptions opt = options;
   opt.max_time = std::max(opt.max_time, hold * double(p_.rudder_angles.size() + 1));
   Simulation sim(ap.model, opt, ap.U0, ap.n0);

@@ -8,7 +8,7 @@
 /// type = "spiral"
 /// name = "spiral"
 /// rudder_angles = [15, 10, 5, 2, 1, 0, -1, -2, -5, -10, -15, -10, -5, -2, -1, 0, 1, 2, 5, 10, 15]
-/// hold_time = 0            # s per angle; 0 = 30 L/U0
+/// hold_time = 0            # s per angle; 0 = 60 L/U0
 ///
 /// [[maneuvers]]
 /// type = "reverse_spiral"
@@ -25,7 +25,7 @@ namespace vtank::maneuver {
 struct SpiralParams {
   ManeuverCommon common;
   std::vector<double> rudder_angles; ///< rad, in test order (down then up shows hysteresis)
-  double hold_time = 0.0;            ///< s per angle; 0 = 30 L/U0
+  double hold_time = 0.0;            ///< s per angle; 0 = 60 L/U0
 };
 
 /// Direct spiral: table of steady r′, yaw rate, speed and drift per rudder angle; loop width
