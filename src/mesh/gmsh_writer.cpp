@@ -1,4 +1,5 @@
 #include "vtank/core/error.hpp"
+#include "vtank/mesh/cell_shape.hpp"
 #include "vtank/mesh/gmsh_mesh.hpp"
 
 #include <algorithm>
@@ -10,84 +11,18 @@
 namespace vtank::mesh {
 namespace {
 
-// Gmsh element type and node order of a standard cell, recovered from its faces; empty for a
-// polyhedron. Uses the outward orientation of the faces (owner side = as stored).
-std::pair<int, std::vector<Index>> standard_element(const PolyMesh &m, Index c) {
-  const auto faces = m.cell_faces(c);
-  auto outward = [&](Index f) {
-    const auto p = m.face_points(f);
-    std::vector<Index> v(p.begin(), p.end());
-    if (m.owner(f) != c) {
-      std::reverse(v.begin(), v.end());
-    }
-    return v;
-  };
-  std::vector<std::vector<Index>> tris;
-  std::vector<std::vector<Index>> quads;
-  std::set<Index> all;
-  for (Index f : faces) {
-    auto v = outward(f);
-    all.insert(v.begin(), v.end());
-    (v.size() == 3 ? tris : v.size() == 4 ? quads : tris).push_back(v);
-    if (v.size() > 4) {
-      return {0, {}};
-    }
+int gmsh_type(CellShape shape) {
+  switch (shape) {
+  case CellShape::tetrahedron:
+    return 4;
+  case CellShape::hexahedron:
+    return 5;
+  case CellShape::prism:
+    return 6;
+  case CellShape::pyramid:
+    return 7;
   }
-  // Neighbours of a point along the cell's edges.
-  std::map<Index, std::set<Index>> edges;
-  for (Index f : faces) {
-    const auto p = m.face_points(f);
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      edges[p[i]].insert(p[(i + 1) % p.size()]);
-      edges[p[(i + 1) % p.size()]].insert(p[i]);
-    }
-  }
-  auto across = [&](Index p, const std::vector<Index> &base) {
-    for (Index q : edges[p]) {
-      if (std::find(base.begin(), base.end(), q) == base.end()) {
-        return q;
-      }
-    }
-    return Index{-1};
-  };
-  // A base face seen from outside is (0, k-1, ..., 1) in Gmsh order: reverse it.
-  auto bottom = [](std::vector<Index> f) {
-    std::reverse(f.begin() + 1, f.end());
-    return f;
-  };
-  if (tris.size() == 4 && quads.empty() && all.size() == 4) {
-    auto b = bottom(tris[0]);
-    for (Index p : all) {
-      if (std::find(b.begin(), b.end(), p) == b.end()) {
-        b.push_back(p);
-      }
-    }
-    return {4, b};
-  }
-  if (quads.size() == 6 && tris.empty() && all.size() == 8) {
-    auto b = bottom(quads[0]);
-    for (int i = 0; i < 4; ++i) {
-      b.push_back(across(b[static_cast<std::size_t>(i)], b));
-    }
-    return {5, b};
-  }
-  if (tris.size() == 2 && quads.size() == 3 && all.size() == 6) {
-    auto b = bottom(tris[0]);
-    for (int i = 0; i < 3; ++i) {
-      b.push_back(across(b[static_cast<std::size_t>(i)], b));
-    }
-    return {6, b};
-  }
-  if (tris.size() == 4 && quads.size() == 1 && all.size() == 5) {
-    auto b = bottom(quads[0]);
-    for (Index p : all) {
-      if (std::find(b.begin(), b.end(), p) == b.end()) {
-        b.push_back(p);
-      }
-    }
-    return {7, b};
-  }
-  return {0, {}};
+  return 0;
 }
 
 } // namespace
@@ -95,7 +30,10 @@ std::pair<int, std::vector<Index>> standard_element(const PolyMesh &m, Index c) 
 void write_gmsh(const PolyMesh &mesh, const std::string &path) {
   std::vector<std::pair<int, std::vector<Index>>> cells;
   for (Index c = 0; c < mesh.n_cells(); ++c) {
-    cells.push_back(standard_element(mesh, c));
+    CellShape shape{};
+    std::vector<Index> nodes;
+    const bool standard = standard_cell(mesh, c, shape, nodes);
+    cells.emplace_back(standard ? gmsh_type(shape) : 0, std::move(nodes));
     if (cells.back().first == 0) {
       throw InputError(SourceLocation{path, 0, ""},
                        "cell " + std::to_string(c) +
