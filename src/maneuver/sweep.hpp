@@ -1,0 +1,38 @@
+#pragma once
+/// Sweeps: many variants (rudder angles, speeds, perturbed coefficients) run on all cores with
+/// std::thread, collected in one table. Results are bit-identical to single runs and independent
+/// of the number of threads (each variant runs alone on one thread).
+#include "vtank/maneuver/maneuver.hpp"
+
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace vtank::maneuver {
+
+/// One variant: a ship and a maneuver to run with it, labelled for the table.
+struct SweepVariant {
+  std::string label;
+  std::shared_ptr<const Ship> ship;
+  std::shared_ptr<const Maneuver> maneuver;
+};
+
+/// One row per variant: its label, error text ("" if it ran) and its metrics in `columns`
+/// (NaN where a variant lacks a metric).
+struct SweepTable {
+  std::vector<std::string> columns;
+  std::vector<std::string> labels;
+  std::vector<std::string> errors;
+  std::vector<std::vector<double>> rows;
+  double wall_time_s = 0.0;
+  /// CSV text: label,<columns...>,error.
+  [[nodiscard]] std::string csv() const;
+};
+
+/// Runs all variants without time series on `threads` threads (0 = hardware concurrency).
+/// A variant that fails (RunError/InputError) gets its message in `errors` and NaN metrics.
+SweepTable run_sweep(const std::vector<SweepVariant> &variants, const SimulationOptions &options,
+                     unsigned threads = 0);
+
+} // namespace vtank::maneuver
