@@ -27,6 +27,9 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 }
 
 /// State shared with the convergence test: OpenFOAM-normalised residual of the current iterate.
+/// The exact 1-norm needs the true residual (one extra product with A); it is computed only near
+/// convergence, every 10th iteration, or when the Krylov method does not report the
+/// unpreconditioned 2-norm. In between, r₁ ≈ ‖r‖₂ · (‖r‖₁/‖r‖₂ of the last exact residual).
 struct Convergence {
   double norm_factor = 1.0;
   double initial = 0.0;
@@ -34,15 +37,30 @@ struct Convergence {
   double tolerance = 0.0;
   double rel_tol = 0.0;
   int min_iter = 0;
+  int max_iter = 0;
+  bool cheap_norm = false; ///< rnorm is the unpreconditioned 2-norm
+  double ratio = 1.0;      ///< ‖r‖₁/‖r‖₂ at the last exact evaluation
+  int last_exact = 0;
+  int n_exact = 0;
   Vec t = nullptr, v = nullptr;
 };
 
-PetscErrorCode normalised_test(KSP ksp, PetscInt it, PetscReal, KSPConvergedReason *reason,
+PetscErrorCode normalised_test(KSP ksp, PetscInt it, PetscReal rnorm, KSPConvergedReason *reason,
                                void *ctx) {
   auto *c = static_cast<Convergence *>(ctx);
   *reason = KSP_CONVERGED_ITERATING;
   if (it == 0) {
     c->last = c->initial;
+    c->last_exact = 0;
+    c->n_exact = 0;
+    return 0;
+  }
+  const double target = std::max(c->tolerance, c->rel_tol * c->initial);
+  const double estimate = rnorm * c->ratio / c->norm_factor;
+  const bool exact = !c->cheap_norm || estimate < 10.0 * target || it - c->last_exact >= 10 ||
+                     it + 1 >= c->max_iter || !std::isfinite(estimate);
+  if (!exact) {
+    c->last = estimate;
     return 0;
   }
   Vec r = nullptr;
@@ -50,6 +68,10 @@ PetscErrorCode normalised_test(KSP ksp, PetscInt it, PetscReal, KSPConvergedReas
   PetscReal n1 = 0.0;
   PetscCall(VecNorm(r, NORM_1, &n1));
   c->last = n1 / c->norm_factor;
+  c->last_exact = static_cast<int>(it);
+  ++c->n_exact;
+  if (rnorm > 0.0 && c->cheap_norm)
+    c->ratio = n1 / rnorm;
   if (!std::isfinite(c->last)) {
     *reason = KSP_DIVERGED_NANORINF;
   } else if (it >= c->min_iter) {
@@ -132,10 +154,9 @@ struct LinearSolver::Impl {
     } else if (o.preconditioner == "boomeramg") {
       check(PCSetType(pc, PCHYPRE), "PCSetType");
       check(PCHYPRESetType(pc, "boomeramg"), "PCHYPRESetType");
-      // 3-D settings recommended by the hypre developers (HMIS + ext+i, threshold 0.5).
-      static int counter = 0;
-      const std::string prefix = "vtank" + std::to_string(counter++) + "_";
-      check(KSPSetOptionsPrefix(ksp, prefix.c_str()), "KSPSetOptionsPrefix");
+      // 3-D settings recommended by the hypre developers (HMIS + ext+i, threshold 0.5); any
+      // of them can be overridden, e.g. PETSC_OPTIONS="-vtank_pc_hypre_boomeramg_P_max 2".
+      const std::string prefix = "vtank_";
       const std::pair<const char *, const char *> opts[] = {
           {"pc_hypre_boomeramg_coarsen_type", "HMIS"},
           {"pc_hypre_boomeramg_interp_type", "ext+i"},
@@ -144,9 +165,11 @@ struct LinearSolver::Impl {
           {"pc_hypre_boomeramg_agg_nl", "1"}};
       for (const auto &[k, val] : opts) {
         const std::string key = "-" + prefix + k;
-        check(PetscOptionsSetValue(nullptr, key.c_str(), val), "PetscOptionsSetValue");
+        PetscBool set = PETSC_FALSE;
+        check(PetscOptionsHasName(nullptr, nullptr, key.c_str(), &set), "PetscOptionsHasName");
+        if (!set)
+          check(PetscOptionsSetValue(nullptr, key.c_str(), val), "PetscOptionsSetValue");
       }
-      check(PCSetFromOptions(pc), "PCSetFromOptions");
     } else if (o.preconditioner == "gamg") {
       check(PCSetType(pc, PCGAMG), "PCSetType");
     } else if (o.preconditioner == "bjacobi_ilu" || (o.preconditioner == "ilu" && !serial)) {
@@ -158,7 +181,10 @@ struct LinearSolver::Impl {
     } else {
       check(PCSetType(pc, PCNONE), "PCSetType");
     }
+    // PETSC_OPTIONS with the prefix -vtank_ tunes the preconditioner (-vtank_pc_gamg_...).
+    check(PCSetFromOptions(pc), "PCSetFromOptions");
     check(KSPSetTolerances(ksp, 0.0, 0.0, 1e30, o.max_iter), "KSPSetTolerances");
+    conv.max_iter = o.max_iter;
     check(KSPSetInitialGuessNonzero(ksp, o.solver == "direct" ? PETSC_FALSE : PETSC_TRUE),
           "KSPSetInitialGuessNonzero");
     check(KSPSetConvergenceTest(ksp, normalised_test, &conv, nullptr), "KSPSetConvergenceTest");
@@ -249,6 +275,9 @@ SolveReport LinearSolver::solve(const CsrMatrix &m, std::span<const double> b, s
   check(VecNorm(s.t, NORM_1, &n_b), "VecNorm");
   check(VecWAXPY(s.t, -1.0, s.ax, s.b), "VecWAXPY"); // b − A x
   check(VecNorm(s.t, NORM_1, &n_r), "VecNorm");
+  PetscReal n_r2 = 0.0;
+  check(VecNorm(s.t, NORM_2, &n_r2), "VecNorm");
+  s.conv.ratio = n_r2 > 0.0 ? n_r / n_r2 : 1.0;
   s.conv.norm_factor = n_ax + n_b + 1e-20;
   s.conv.initial = n_r / s.conv.norm_factor;
   s.conv.tolerance = options_.tolerance;

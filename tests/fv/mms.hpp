@@ -1,6 +1,7 @@
 #pragma once
 // Manufactured solution for steady convection–diffusion tests:
 //   ∇·(u φ) − Γ ∇²φ = q,  φ = 1 + sin(a x + 0.3) cos(b y − 0.2) exp(c z), u constant.
+#include "vtank/core/error.hpp"
 #include "vtank/fv/fvc.hpp"
 #include "vtank/linalg/linear_solver.hpp"
 #include "vtank/mesh/block_mesh.hpp"

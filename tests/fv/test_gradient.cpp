@@ -1,0 +1,128 @@
+// Gradient operators: exact for linear fields (least squares on any mesh, Gauss on Cartesian),
+// second order for smooth fields on smooth meshes, limiters create no new extrema.
+#include "mms.hpp"
+
+#include <gtest/gtest.h>
+
+namespace vtank::fv::test {
+namespace {
+
+ScalarField sampled(const FvMesh &fv, const std::function<double(const Vec3 &)> &f) {
+  ScalarField phi(fv, "phi");
+  const auto &m = fv.mesh();
+  for (Index c = 0; c < m.n_total_cells(); ++c)
+    phi[c] = f(m.cell_centre(c));
+  phi.set_all_conditions([&] {
+    return std::make_unique<FixedValue<double>>(
+        PatchValue<double>::Function([f](const Vec3 &x, double) { return f(x); }));
+  });
+  phi.correct_boundary_conditions(0.0);
+  return phi;
+}
+
+double max_gradient_error(const FvMesh &fv, const std::vector<Vec3> &g, const Vec3 &exact) {
+  double e = 0.0;
+  for (Index c = 0; c < fv.n_cells(); ++c)
+    e = std::max(e, (g[static_cast<std::size_t>(c)] - exact).norm());
+  return e;
+}
+
+TEST(Gradient, LeastSquaresExactForLinearFieldsOnAnyMesh) {
+  const Vec3 a(0.7, -1.3, 2.1);
+  for (auto kind :
+       {MeshKind::distorted, MeshKind::tetrahedral, MeshKind::polyhedral, MeshKind::dual}) {
+    const auto m = unit_cube(kind, 4);
+    FvMesh fv(m);
+    const auto phi = sampled(fv, [&](const Vec3 &x) { return 3.0 + a.dot(x); });
+    const auto g = gradient(phi, GradientScheme::parse("least_squares"));
+    EXPECT_LT(max_gradient_error(fv, g, a), 1e-10) << to_string(kind);
+  }
+}
+
+TEST(Gradient, GaussLinearExactForLinearFieldsOnCartesian) {
+  const Vec3 a(0.7, -1.3, 2.1);
+  const auto m = mesh::box_mesh(Vec3::Zero(), Vec3(2.0, 1.0, 0.5), {6, 5, 4});
+  FvMesh fv(m);
+  const auto phi = sampled(fv, [&](const Vec3 &x) { return 3.0 + a.dot(x); });
+  EXPECT_LT(max_gradient_error(fv, gradient(phi, GradientScheme::parse("gauss_linear")), a), 1e-10);
+}
+
+/// L2 gradient error over a fixed interior region (cell centres in [0.2, 0.8]³, the same region on
+/// cells on every uniform grid here) and over the cells with a boundary face.
+std::pair<double, double> gradient_l2(const mesh::PolyMesh &m, const char *scheme) {
+  const Manufactured ms;
+  FvMesh fv(m);
+  const auto phi = sampled(fv, [&](const Vec3 &x) { return ms.phi(x); });
+  const auto g = gradient(phi, GradientScheme::parse(scheme));
+  std::vector<char> at_wall(static_cast<std::size_t>(m.n_cells()), 0);
+  for (Index f = m.n_internal_faces(); f < m.n_faces(); ++f)
+    at_wall[static_cast<std::size_t>(m.owner(f))] = 1;
+  auto err = [&](bool wall) {
+    return l2_error(fv, [&](Index c) {
+      const Vec3 &x = m.cell_centre(c);
+      const bool inside = x.minCoeff() > 0.25 && x.maxCoeff() < 0.75;
+      if (wall ? at_wall[static_cast<std::size_t>(c)] == 0 : !inside)
+        return 0.0;
+      return (g[static_cast<std::size_t>(c)] - ms.grad(m.cell_centre(c))).norm();
+    });
+  };
+  return {err(false), err(true)};
+}
+
+// Smooth meshes: uniform and graded boxes. Interior cells: second order. Cells at the boundary
+// see a one-sided stencil (face value at h/2, neighbour at h) and are first order, as in every
+// cell-centred Gauss or least-squares gradient.
+TEST(Gradient, SecondOrderOnSmoothMeshes) {
+  for (const char *scheme : {"gauss_linear", "least_squares"}) {
+    for (double grading : {1.0, 3.0}) {
+      const auto coarse = mesh::box_mesh(Vec3::Zero(), Vec3::Ones(), {8, 8, 8},
+                                         mesh::CellKind::hexahedra, {grading, 1.0, 1.0 / grading});
+      const auto fine = mesh::box_mesh(Vec3::Zero(), Vec3::Ones(), {16, 16, 16},
+                                       mesh::CellKind::hexahedra, {grading, 1.0, 1.0 / grading});
+      const auto [e1, b1] = gradient_l2(coarse, scheme);
+      const auto [e2, b2] = gradient_l2(fine, scheme);
+      const double p = std::log2(e1 / e2), pb = std::log2(b1 / b2);
+      std::printf("[grad] %-13s grading %.0f  interior L2 %.3e -> %.3e order %.3f; boundary "
+                  "cells order %.3f\n",
+                  scheme, grading, e1, e2, p, pb);
+      EXPECT_GE(p, 1.9) << scheme << " grading " << grading;
+      EXPECT_GE(pb, 0.9) << scheme << " grading " << grading;
+    }
+  }
+}
+
+TEST(Gradient, CellLimiterCreatesNoNewExtrema) {
+  const auto m = unit_cube(MeshKind::distorted, 8);
+  FvMesh fv(m);
+  const auto phi =
+      sampled(fv, [](const Vec3 &x) { return x.x() + 0.3 * x.y() > 0.55 ? 1.0 : 0.0; });
+  for (const char *scheme : {"cell_limited least_squares 1", "face_limited gauss_linear 1"}) {
+    const auto g = gradient(phi, GradientScheme::parse(scheme));
+    const auto ug = gradient(phi, GradientScheme::parse("least_squares"));
+    double overshoot = 0.0, unlimited = 0.0;
+    for (Index c = 0; c < m.n_cells(); ++c) {
+      for (Index f : m.cell_faces(c)) {
+        const Vec3 d = m.face_centre(f) - m.cell_centre(c);
+        const double v = phi[c] + g[static_cast<std::size_t>(c)].dot(d);
+        const double vu = phi[c] + ug[static_cast<std::size_t>(c)].dot(d);
+        overshoot = std::max({overshoot, v - 1.0, -v});
+        unlimited = std::max({unlimited, vu - 1.0, -vu});
+      }
+    }
+    EXPECT_LT(overshoot, 1e-12) << scheme;
+    EXPECT_GT(unlimited, 0.05) << "the unlimited gradient should overshoot here";
+  }
+}
+
+TEST(Gradient, SchemeNamesAreChecked) {
+  EXPECT_THROW((void)GradientScheme::parse("gauss"), InputError);
+  EXPECT_THROW((void)GradientScheme::parse("cell_limited least_squares"), InputError);
+  EXPECT_THROW((void)GradientScheme::parse("cell_limited least_squares 2"), InputError);
+  const auto s = GradientScheme::parse("face_limited gauss_linear 0.5");
+  EXPECT_EQ(s.limiter, GradientScheme::Limiter::face);
+  EXPECT_EQ(s.method, GradientScheme::Method::gauss_linear);
+  EXPECT_DOUBLE_EQ(s.k, 0.5);
+}
+
+} // namespace
+} // namespace vtank::fv::test
