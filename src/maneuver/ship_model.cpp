@@ -43,7 +43,8 @@ void ShipModel::derivative(const State &y, double delta, double n, double U0, St
   const Particulars &pa = ship_.particulars;
   const double u = y[iu], v = y[iv], r = y[ir], psi = y[ipsi];
   const double U = std::sqrt(u * u + v * v);
-  const double beta = U > 0.0 ? std::atan2(-v, u) : 0.0;
+  // β = atan(−v_m/u) as in the paper (also astern: no ±π jump when u < 0 and v = ±0).
+  const double beta = u != 0.0 ? std::atan(-v / u) : (U > 0.0 ? std::atan2(-v, u) : 0.0);
   const double r_prime = U > 0.0 ? r * pa.L / U : 0.0;
   const Motion motion{u, v, r, has_roll() ? y[iphi] : 0.0, has_roll() ? y[ip] : 0.0};
 
