@@ -11,7 +11,8 @@ namespace {
 class MmsOrder : public ::testing::TestWithParam<OrderCase> {};
 TEST_P(MmsOrder, ObservedOrder) { check_order(GetParam()); }
 
-// Second-order schemes: ≥ 1.9; upwind ≈ 1. Grids small enough for a sub-second suite.
+// Second-order schemes: ≥ 1.9; upwind ≈ 1. Grids small enough for a sub-second suite
+// (the 24 576-tetrahedra cases are in slow_mms_tetrahedral.cpp, label `slow`).
 INSTANTIATE_TEST_SUITE_P(
     Fv, MmsOrder,
     ::testing::Values(OrderCase{MeshKind::cartesian, "central", 8, 16, 1.9, 2.5},
@@ -26,8 +27,6 @@ INSTANTIATE_TEST_SUITE_P(
                       OrderCase{MeshKind::distorted, "van_leer", 8, 16, 1.9, 2.5},
                       OrderCase{MeshKind::distorted, "upwind", 8, 16, 0.8, 1.2},
                       OrderCase{MeshKind::tetrahedral, "central", 4, 8, 1.9, 2.3},
-                      OrderCase{MeshKind::tetrahedral, "linear_upwind", 8, 16, 1.9, 2.3},
-                      OrderCase{MeshKind::tetrahedral, "upwind", 8, 16, 0.8, 1.2},
                       OrderCase{MeshKind::polyhedral, "central", 3, 6, 1.9, 2.5},
                       OrderCase{MeshKind::dual, "linear_upwind", 8, 16, 1.9, 2.3}));
 
