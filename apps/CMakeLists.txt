@@ -11,5 +11,6 @@ foreach(layer IN LISTS VTANK_LAYERS)
 endforeach()
 target_link_libraries(vtank PRIVATE CLI11::CLI11)
 target_include_directories(vtank PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(vtank PRIVATE VTANK_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(vtank PRIVATE VTANK_VERSION="${PROJECT_VERSION}"
+  VTANK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 set_target_properties(vtank PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -1,10 +1,54 @@
+// The `vtank` command. Exit codes: 0 ok, 1 run failure, 2 bad input (see docs/cli.md).
+#include "commands/commands.hpp"
+
+#include "vtank/core/error.hpp"
+#include "vtank/core/log.hpp"
+
 #include <CLI/CLI.hpp>
 
-#include <iostream>
+#include <cstdio>
+#include <exception>
 
 int main(int argc, char **argv) {
-  CLI::App app{"vtank - virtual towing tank"};
+  using vtank::ExitCode;
+  CLI::App app{"vtank - virtual towing tank: ship and submarine maneuvering predictions"};
   app.set_version_flag("--version", std::string("vtank ") + VTANK_VERSION);
-  CLI11_PARSE(app, argc, argv);
-  return 0;
+  app.require_subcommand(1);
+  std::string log_level = "info";
+  app.add_option("--log-level", log_level, "debug, info, warning, error or quiet")
+      ->capture_default_str();
+  app.add_flag_callback(
+      "-q,--quiet", [&log_level] { log_level = "warning"; }, "Only warnings and errors");
+
+  vtank::apps::Action action;
+  vtank::apps::add_run_command(app, action);
+  vtank::apps::add_check_command(app, action);
+  vtank::apps::add_doc_command(app, action);
+  vtank::apps::add_sweep_command(app, action);
+#if VTANK_HAS_MESH
+  vtank::apps::add_mesh_command(app);
+#endif
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError &error) {
+    const int code = app.exit(error);
+    return code == 0 ? 0 : static_cast<int>(ExitCode::bad_input);
+  } catch (const vtank::InputError &error) {
+    std::fprintf(stderr, "vtank: error: %s\n", error.what());
+    return static_cast<int>(ExitCode::bad_input);
+  }
+  try {
+    vtank::log::set_level(vtank::log::parse_level(log_level));
+    return action ? action() : 0;
+  } catch (const vtank::InputError &error) {
+    std::fprintf(stderr, "vtank: error: %s\n", error.what());
+    return static_cast<int>(ExitCode::bad_input);
+  } catch (const vtank::RunError &error) {
+    std::fprintf(stderr, "vtank: run failed: %s\n", error.what());
+    return static_cast<int>(ExitCode::run_failure);
+  } catch (const std::exception &error) {
+    std::fprintf(stderr, "vtank: run failed: %s\n", error.what());
+    return static_cast<int>(ExitCode::run_failure);
+  }
 }
