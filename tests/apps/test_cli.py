@@ -65,6 +65,15 @@ class CommandLine(unittest.TestCase):
         self.assertIn("| key | type | default | unit | allowed | description |", result.stdout)
         self.assertIn("format_version", result.stdout)
 
+    def test_committed_reference_docs_are_current(self):
+        reference = SOURCE / "docs" / "reference" / "case-reference.md"
+        result = vtank("doc")
+        self.assertEqual(result.returncode, 0, result.stderr)
+        committed = reference.read_text().split("\n", 2)[2]
+        self.assertEqual(committed, result.stdout,
+                         "docs/reference/case-reference.md is out of date: run "
+                         "scripts/update-reference-docs.sh")
+
     @unittest.skipUnless(EXAMPLE.exists(), "example case not present")
     def test_example_checks_and_unknown_key_gets_suggestion(self):
         self.assertEqual(vtank("check", EXAMPLE).returncode, 0)
