@@ -37,7 +37,15 @@ PetscSession::~PetscSession() {
   }
 }
 
-void PetscSession::ensure() { static const PetscSession process_session; }
+void PetscSession::ensure() {
+  {
+    // A guard held by the application (e.g. in main) outlives every solver: nothing to add.
+    std::lock_guard lock(session_mutex);
+    if (session_count > 0)
+      return;
+  }
+  static const PetscSession process_session;
+}
 
 bool PetscSession::is_active() {
   PetscBool initialised = PETSC_FALSE;

@@ -99,7 +99,7 @@ struct MmsResult {
 /// Solves the manufactured problem with Dirichlet values on every patch; outer (deferred
 /// correction / non-orthogonal) iterations until the linear solver's initial residual < 1e-10.
 inline MmsResult solve_mms(const mesh::PolyMesh &m, const std::string &scheme,
-                           const Manufactured &ms = {}) {
+                           const Manufactured &ms = {}, std::vector<double> *solution = nullptr) {
   FvMesh fv(m);
   ScalarField phi(fv, "phi", 1.0);
   phi.set_all_conditions([&] {
@@ -123,6 +123,8 @@ inline MmsResult solve_mms(const mesh::PolyMesh &m, const std::string &scheme,
     if (rep[0].initial_residual < 1e-10)
       break;
   }
+  if (solution)
+    *solution = phi.values();
   r.h = cell_size(fv);
   r.error = l2_error(fv, [&](Index c) { return phi[c] - ms.phi(m.cell_centre(c)); });
   return r;
