@@ -27,7 +27,11 @@ struct ChartRhs {
   Vec6 external = Vec6::Zero(); ///< constant extra generalized force (body axes at O)
 
   void operator()(double t, const ChartState &xi, ChartState &dxi) const {
-    const Pose pose = base.plus(Vec3(xi.segment<3>(0)), Vec3(xi.segment<3>(3)));
+    // A stage pose: the product of unit quaternions is unit to round-off and lives only
+    // inside the step, so it skips the normalisation of Pose::plus (the step result does not).
+    Pose pose;
+    pose.position = base.position + xi.segment<3>(0);
+    pose.orientation = base.orientation * exp_map(Vec3(xi.segment<3>(3)));
     const Dynamics d = body->evaluate(t, pose, xi.tail<6>(), external);
     dxi.segment<3>(0) = pose.orientation * Vec3(d.velocity.head<3>());
     dxi.segment<3>(3) = right_jacobian_inverse_times(xi.segment<3>(3), d.velocity.tail<3>());

@@ -5,21 +5,6 @@
 
 namespace vtank::rbd {
 
-Vec6 generalized_force(const Wrench &wrench, const Pose &pose) {
-  Vec6 tau;
-  if (wrench.frame == Frame::body) {
-    tau.head<3>() = wrench.force;
-    tau.tail<3>() = wrench.moment + wrench.point.cross(wrench.force);
-    return tau;
-  }
-  // Earth components: moment about O = M_P + (P - O) x F, then rotate into body axes.
-  const Vec3 moment_o = wrench.moment + (wrench.point - pose.position).cross(wrench.force);
-  const Quat to_body = pose.orientation.conjugate();
-  tau.head<3>() = to_body * wrench.force;
-  tau.tail<3>() = to_body * moment_o;
-  return tau;
-}
-
 LoadJacobian numerical_jacobian(const Load &load, double t, const BodyState &state) {
   LoadJacobian j;
   for (int k = 0; k < 12; ++k) {
@@ -54,7 +39,7 @@ Load &LoadSet::add(std::unique_ptr<Load> load) {
 Vec6 LoadSet::total(double t, const BodyState &state) const {
   Vec6 tau = Vec6::Zero();
   for (const auto &load : loads_)
-    tau += generalized_force(load->wrench(t, state), state.pose);
+    load->accumulate(t, state, tau);
   return tau;
 }
 

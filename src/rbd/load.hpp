@@ -30,7 +30,20 @@ struct Wrench {
 };
 
 /// Generalized force (F, M_O) in body axes at the reference point O of a body at `pose`.
-Vec6 generalized_force(const Wrench &wrench, const Pose &pose);
+inline Vec6 generalized_force(const Wrench &wrench, const Pose &pose) {
+  Vec6 tau;
+  if (wrench.frame == Frame::body) {
+    tau.head<3>() = wrench.force;
+    tau.tail<3>() = wrench.moment + wrench.point.cross(wrench.force);
+    return tau;
+  }
+  // Earth components: moment about O = M_P + (P - O) x F, then rotate into body axes.
+  const Vec3 moment_o = wrench.moment + (wrench.point - pose.position).cross(wrench.force);
+  const Quat to_body = pose.orientation.conjugate();
+  tau.head<3>() = to_body * wrench.force;
+  tau.tail<3>() = to_body * moment_o;
+  return tau;
+}
 
 /// Derivative of a load's generalized force (body axes at O) with respect to the state
 /// increment (dr_earth, theta_body, dnu): 6 x 12.
@@ -51,6 +64,11 @@ public:
   }
   /// Short name for output columns and messages.
   [[nodiscard]] virtual std::string name() const = 0;
+  /// Adds generalized_force(wrench(t, state), state.pose) to tau; loads on the hot path of
+  /// system-based simulation override it to skip the Wrench round trip.
+  virtual void accumulate(double t, const BodyState &state, Vec6 &tau) const {
+    tau += generalized_force(wrench(t, state), state.pose);
+  }
 };
 
 /// Jacobian of a load by central differences on the manifold (step 1e-7 relative).

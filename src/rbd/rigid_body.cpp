@@ -20,7 +20,9 @@ Dynamics RigidBody::evaluate(double t, const Pose &pose, const Vec6 &w,
     d.velocity = w;
     const BodyState state{pose, w};
     d.applied = loads_.total(t, state) + external;
-    const Vec6 n = kirchhoff_coriolis(w, m_ * w, m_rb_ * w, mass_.munk_moment);
+    const Vec6 momentum = m_ * w;
+    const Vec6 n = kirchhoff_coriolis(w, momentum, mass_.munk_moment ? momentum : m_rb_ * w,
+                                      mass_.munk_moment);
     d.acceleration = m_inverse_ * (d.applied - n);
     d.quasi_acceleration = d.acceleration;
     d.reaction.setZero();
@@ -60,6 +62,8 @@ Dynamics RigidBody::evaluate(double t, const Pose &pose, const Vec6 &w,
 }
 
 BodyState RigidBody::consistent_state(double t, const Pose &pose, const Vec6 &w) const {
+  if (constraint_.is_free_body())
+    return {pose, w};
   Vec6 we = w, unused;
   constraint_.enforce(t, we, unused);
   return {pose, constraint_.quasi_to_body(pose) * we};

@@ -18,6 +18,12 @@ Wrench Gravity::wrench(double, const BodyState &state) const {
   return Wrench::force_at(force, cg_, Frame::body);
 }
 
+void Gravity::accumulate(double, const BodyState &state, Vec6 &tau) const {
+  const Vec3 force = state.pose.orientation.conjugate() * Vec3(0.0, 0.0, -weight_);
+  tau.head<3>() += force;
+  tau.tail<3>() += cg_.cross(force);
+}
+
 Buoyancy::Buoyancy(double volume, const Vec3 &centre, double density, double g)
     : force_(density * g * volume), centre_(centre) {
   if (!(volume >= 0.0) || !(density > 0.0) || !(g >= 0.0))
@@ -27,6 +33,12 @@ Buoyancy::Buoyancy(double volume, const Vec3 &centre, double density, double g)
 Wrench Buoyancy::wrench(double, const BodyState &state) const {
   const Vec3 force = state.pose.orientation.conjugate() * Vec3(0.0, 0.0, force_);
   return Wrench::force_at(force, centre_, Frame::body);
+}
+
+void Buoyancy::accumulate(double, const BodyState &state, Vec6 &tau) const {
+  const Vec3 force = state.pose.orientation.conjugate() * Vec3(0.0, 0.0, force_);
+  tau.head<3>() += force;
+  tau.tail<3>() += centre_.cross(force);
 }
 
 HydrostaticRestoring::HydrostaticRestoring(const Mat3 &stiffness, double z_equilibrium)
@@ -53,6 +65,10 @@ LinearDamping::LinearDamping(const Mat6 &damping) : d_(damping) {
 Wrench LinearDamping::wrench(double, const BodyState &state) const {
   const Vec6 tau = -d_ * state.velocity;
   return {tau.head<3>(), tau.tail<3>(), Vec3::Zero(), Frame::body};
+}
+
+void LinearDamping::accumulate(double, const BodyState &state, Vec6 &tau) const {
+  tau.noalias() -= d_ * state.velocity;
 }
 
 std::optional<LoadJacobian> LinearDamping::jacobian(double, const BodyState &) const {

@@ -14,6 +14,7 @@ public:
   Gravity(double mass, const Vec3 &cg, double g = units::g0);
   [[nodiscard]] Wrench wrench(double t, const BodyState &state) const override;
   [[nodiscard]] std::string name() const override { return "gravity"; }
+  void accumulate(double t, const BodyState &state, Vec6 &tau) const override;
 
 private:
   double weight_;
@@ -27,6 +28,7 @@ public:
   Buoyancy(double volume, const Vec3 &centre, double density = 1000.0, double g = units::g0);
   [[nodiscard]] Wrench wrench(double t, const BodyState &state) const override;
   [[nodiscard]] std::string name() const override { return "buoyancy"; }
+  void accumulate(double t, const BodyState &state, Vec6 &tau) const override;
 
 private:
   double force_;
@@ -57,6 +59,7 @@ public:
   [[nodiscard]] std::optional<LoadJacobian> jacobian(double t,
                                                      const BodyState &state) const override;
   [[nodiscard]] std::string name() const override { return "linear_damping"; }
+  void accumulate(double t, const BodyState &state, Vec6 &tau) const override;
 
 private:
   Mat6 d_;
