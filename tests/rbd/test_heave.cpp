@@ -115,8 +115,10 @@ TEST(Heave, SteadyAmplitudeAndPhaseMatchAnalytic) {
   cc *= 2.0 / n;
   const Exact e;
   const double amplitude = std::hypot(ss, cc), phase = std::atan2(-cc, ss);
-  std::printf("heave amplitude %.10f (analytic %.10f), phase %.10f rad (analytic %.10f)\n",
-              amplitude, e.amplitude, phase, e.phase);
+  std::printf("heave amplitude %.10f m (analytic %.10f, rel. error %.1e), phase %.10f rad "
+              "(analytic %.10f, error %.1e)\n",
+              amplitude, e.amplitude, amplitude / e.amplitude - 1.0, phase, e.phase,
+              phase - e.phase);
   EXPECT_NEAR(amplitude / e.amplitude, 1.0, 1e-7);
   EXPECT_NEAR(phase, e.phase, 1e-7);
 }

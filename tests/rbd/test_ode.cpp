@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <vector>
 
@@ -158,6 +159,9 @@ TEST(LocateEvent, OscillatorZeroCrossingTo1e9Relative) {
   ASSERT_EQ(falling.size(), 2u); // pi/2, 5pi/2
   ASSERT_EQ(rising.size(), 1u);  // 3pi/2
   const double pi = std::numbers::pi;
+  std::printf("event (DOPRI5, rtol 1e-12): t/t_exact - 1 = %.2e, %.2e, %.2e\n",
+              falling[0] / (0.5 * pi) - 1.0, rising[0] / (1.5 * pi) - 1.0,
+              falling[1] / (2.5 * pi) - 1.0);
   EXPECT_NEAR(falling[0] / (0.5 * pi), 1.0, 1e-9);
   EXPECT_NEAR(falling[1] / (2.5 * pi), 1.0, 1e-9);
   EXPECT_NEAR(rising[0] / (1.5 * pi), 1.0, 1e-9);
@@ -169,6 +173,7 @@ TEST(LocateEvent, OscillatorZeroCrossingTo1e9Relative) {
     rk.step(0.01);
     first = locate_event(rk, position, 0, 1e-13);
   }
+  std::printf("event (RK4, h = 0.01): t/t_exact - 1 = %.2e\n", *first / (0.5 * pi) - 1.0);
   EXPECT_NEAR(*first / (0.5 * pi), 1.0, 1e-9);
 }
 
