@@ -218,6 +218,21 @@ std::int64_t PolyMesh::global_cell(Index c) const {
   return global_ids_.empty() ? c : global_ids_[uz(c)];
 }
 
+void PolyMesh::adopt_geometry(std::vector<Vec3> face_centres, std::vector<Vec3> face_areas,
+                              std::vector<Vec3> cell_centres, std::vector<double> cell_volumes) {
+  if (face_centres.size() != uz(n_faces()) || face_areas.size() != uz(n_faces()) ||
+      cell_centres.size() != uz(n_cells_) || cell_volumes.size() != uz(n_cells_)) {
+    throw RunError("PolyMesh::adopt_geometry: array sizes do not match the mesh");
+  }
+  face_centres_ = std::move(face_centres);
+  face_areas_ = std::move(face_areas);
+  for (std::size_t f = 0; f < face_areas_.size(); ++f) {
+    face_area_mags_[f] = face_areas_[f].norm();
+  }
+  cell_centres_ = std::move(cell_centres);
+  cell_volumes_ = std::move(cell_volumes);
+}
+
 void PolyMesh::set_parallel(std::vector<HaloCell> halo_cells,
                             std::vector<Index> boundary_face_halo_cell,
                             std::vector<std::int64_t> owned_global_ids, par::HaloPattern pattern) {

@@ -147,6 +147,13 @@ public:
   void set_parallel(std::vector<HaloCell> halo_cells, std::vector<Index> boundary_face_halo_cell,
                     std::vector<std::int64_t> owned_global_ids, par::HaloPattern pattern);
 
+  /// Replaces the computed geometry of faces and owned cells (used by extract_local_mesh(): a
+  /// decomposed mesh copies the undecomposed mesh's geometry, so owned cells and processor faces
+  /// are bit-identical to the serial run and a processor face's S_f is exactly the negative on
+  /// the two sides). Sizes must be n_faces() and n_cells().
+  void adopt_geometry(std::vector<Vec3> face_centres, std::vector<Vec3> face_areas,
+                      std::vector<Vec3> cell_centres, std::vector<double> cell_volumes);
+
 private:
   static std::size_t uz(Index i) { return static_cast<std::size_t>(i); }
   void check_topology() const;
