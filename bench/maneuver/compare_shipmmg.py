@@ -13,10 +13,12 @@ See bench/maneuver/README.md for the model differences between the two codes.
 """
 
 import argparse
+import contextlib
 import glob
 import json
 import math
 import os
+import resource
 import shutil
 import statistics
 import subprocess
@@ -99,13 +101,12 @@ def run_peer(args, P, n_rps, U0, final_heading_deg, reps, rtol, atol, instant_ru
     stop = heading_event(final_heading_deg * DEG)
     stop.terminal = True
     events = [heading_event(0.5 * math.pi), heading_event(math.pi), stop]
-    times, sol = [], None
+    times, sol = Timings(), None
     for _ in range(reps):
-        t0 = time.perf_counter()
-        sol = simulate_mmg_3dof(basic, man, time_list, delta, nps,
-                                u0=U0 if u0 is None else u0, v0=0.0, r0=0.0, ρ=rho,
-                                method="RK45", events=events, rtol=rtol, atol=atol)
-        times.append(time.perf_counter() - t0)
+        with times.measure():
+            sol = simulate_mmg_3dof(basic, man, time_list, delta, nps,
+                                    u0=U0 if u0 is None else u0, v0=0.0, r0=0.0, ρ=rho,
+                                    method="RK45", events=events, rtol=rtol, atol=atol)
     if sol.status != 1:
         raise SystemExit(f"ShipMMG did not reach {final_heading_deg} deg within t_end = {t_end} s "
                          f"({sol.message}); raise --t-end")
@@ -139,14 +140,13 @@ def vtank_command(args, out_dir):
 def run_vtank(args, reps):
     """Runs `vtank run` ``reps`` times (whole process) and reads the turning-circle outputs."""
     import numpy as np
-    times, folder = [], None
+    times, folder = Timings(), None
     out_root = tempfile.mkdtemp(prefix="vtank_cmp_")
     try:
         for k in range(reps):
             out_dir = os.path.join(out_root, f"run{k}")
-            t0 = time.perf_counter()
-            p = subprocess.run(vtank_command(args, out_dir), capture_output=True, text=True)
-            times.append(time.perf_counter() - t0)
+            with times.measure(children=True):
+                p = subprocess.run(vtank_command(args, out_dir), capture_output=True, text=True)
             if p.returncode != 0:
                 raise RuntimeError(f"`{' '.join(vtank_command(args, out_dir))}` failed "
                                    f"({p.returncode}): {p.stderr.strip()[-800:]}")
@@ -166,15 +166,24 @@ def run_vtank(args, reps):
         shutil.rmtree(out_root, ignore_errors=True)
 
 
-def run_vtank_bench(path):
-    """Google-benchmark binary of bench/maneuver: {name: real time in s}."""
-    p = subprocess.run([path, "--benchmark_format=json"], capture_output=True, text=True)
+def run_vtank_bench(path, reps):
+    """Turning benchmarks of the bench/maneuver Google-benchmark binary: {name: Timings} (each
+    repetition is the mean over its iterations)."""
+    p = subprocess.run([path, "--benchmark_format=json", "--benchmark_filter=Turning",
+                        f"--benchmark_repetitions={reps}"], capture_output=True, text=True)
     if p.returncode != 0:
         raise RuntimeError(f"{path} failed: {p.stderr[-500:]}")
     doc = json.loads(p.stdout)
     scale = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}
-    return {b["name"]: b["real_time"] * scale[b.get("time_unit", "ns")]
-            for b in doc["benchmarks"] if b.get("run_type", "iteration") == "iteration"}
+    out = {}
+    for b in doc["benchmarks"]:
+        if b.get("run_type", "iteration") != "iteration":
+            continue
+        f = scale[b.get("time_unit", "ns")]
+        t = out.setdefault(b.get("run_name", b["name"]), Timings())
+        t.wall.append(b["real_time"] * f)
+        t.cpu.append(b["cpu_time"] * f)
+    return out
 
 
 def peer_process_times(args, reps):
@@ -182,12 +191,32 @@ def peer_process_times(args, reps):
     cmd = [sys.executable, os.path.abspath(__file__), "--worker", "--shipmmg", args.shipmmg,
            "--params", args.params, "--n-rps", repr(args.n_rps_used), "--u0", repr(args.u0),
            "--final-heading", repr(args.final_heading_used), "--t-end", repr(args.t_end)]
-    times = []
+    times = Timings()
     for _ in range(reps):
-        t0 = time.perf_counter()
-        subprocess.run(cmd, check=True, capture_output=True)
-        times.append(time.perf_counter() - t0)
+        with times.measure(children=True):
+            subprocess.run(cmd, check=True, capture_output=True)
     return times
+
+
+class Timings:
+    """Wall-clock and CPU seconds of repeated runs (CPU: this process, or its children)."""
+
+    def __init__(self):
+        self.wall, self.cpu = [], []
+
+    @contextlib.contextmanager
+    def measure(self, children=False):
+        who = resource.RUSAGE_CHILDREN if children else resource.RUSAGE_SELF
+        r0, w0 = resource.getrusage(who), time.perf_counter()
+        yield
+        w1, r1 = time.perf_counter(), resource.getrusage(who)
+        self.wall.append(w1 - w0)
+        self.cpu.append((r1.ru_utime - r0.ru_utime) + (r1.ru_stime - r0.ru_stime))
+
+    def summary(self):
+        return {"wall_min": min(self.wall), "wall_median": statistics.median(self.wall),
+                "cpu_min": min(self.cpu), "cpu_median": statistics.median(self.cpu),
+                "wall": self.wall, "cpu": self.cpu}
 
 
 def row_name_dt(name):
@@ -195,7 +224,7 @@ def row_name_dt(name):
 
 
 def ms(ts):
-    return f"{1e3 * min(ts):9.2f} / {1e3 * statistics.median(ts):9.2f}"
+    return f"{1e3 * min(ts):9.3f} / {1e3 * statistics.median(ts):9.3f}"
 
 
 def vtank_metric(doc, *keys):
@@ -287,11 +316,12 @@ def main(argv=None):
         sys.path.insert(0, src if os.path.isdir(src) else os.path.abspath(args.mmgdynamics))
         import peer_mmgdynamics
         for dT in (0.1, 0.01):
-            reps = [peer_mmgdynamics.run(P, n_used, args.u0, final, args.rudder_rate, dT,
-                                         rho=args.rho, t_end=args.t_end)
-                    for _ in range(max(1, min(3, args.reps)))]
-            md_rows.append((f"mmgdynamics pstep, explicit Euler dT {dT:g} s", reps[-1][1],
-                            [r[0] for r in reps]))
+            t = Timings()
+            for _ in range(max(1, min(3, args.reps))):
+                with t.measure():
+                    _, row = peer_mmgdynamics.run(P, n_used, args.u0, final, args.rudder_rate,
+                                                  dT, rho=args.rho, t_end=args.t_end)
+            md_rows.append((f"mmgdynamics pstep, explicit Euler dT {dT:g} s", row, t))
         rows += [(name, row) for name, row, _ in md_rows]
     result = {"case": {"u0_mps": args.u0, "n_rps": n_used, "n_self_propulsion_rps": n_sp,
                        "final_heading_deg": final, "rudder_rate_degps": args.rudder_rate},
@@ -338,37 +368,41 @@ def main(argv=None):
     print(f"\nShipMMG rudder input after its cubic spline: max {peer_tight['delta_max_deg']:.4f} "
           "deg (ordered 35 deg)")
 
-    print("\nTimings (this machine, single core)".ljust(w) + "min / median [ms]".rjust(22))
-    timing = [("ShipMMG simulate_mmg_3dof call, rtol 1e-8", pt_tight),
-              ("ShipMMG simulate_mmg_3dof call, rtol 1e-3", pt_def),
-              ("ShipMMG whole process (python3 start, imports)", pt_proc)]
-    timing += [(f"{name.split(',')[0]} loop, dT {row_name_dt(name)}", t)
-               for name, _, t in md_rows]
-    if vt:
-        timing.insert(0, ("vtank run, whole process (--plots off)", vt["times"]))
     bench = {}
     if args.vtank_bench:
         try:
-            bench = run_vtank_bench(args.vtank_bench)
-        except (OSError, RuntimeError, ValueError) as e:
+            bench = run_vtank_bench(args.vtank_bench, max(3, args.reps))
+        except (OSError, RuntimeError, ValueError, KeyError) as e:
             print(f"[vtank benchmark not run: {e}]", file=sys.stderr)
-    for name, sec in bench.items():
-        timing.insert(1, (f"vtank benchmark {name}", [sec]))
-    for name, t in timing:
-        print(name.ljust(w) + ms(t).rjust(22))
-    result["timings_s"] = {n: {"min": min(t), "median": statistics.median(t), "all": t}
-                           for n, t in timing}
-    ref = min(vt["times"]) if vt else None
+    timing = []
     if vt:
-        print(f"\nspeed ratio, whole process (ShipMMG process / vtank process, min): "
-              f"{min(pt_proc) / ref:.1f}x")
-        inner = [(n, s) for n, s in bench.items() if "turning" in n.lower()]
-        if inner:
-            n, s = inner[0]
-            print(f"speed ratio, simulation only (ShipMMG rtol 1e-8 call / {n}): "
-                  f"{min(pt_tight) / s:.0f}x; (rtol 1e-3 call / {n}): {min(pt_def) / s:.0f}x")
-            result["speed_ratio_simulation_tight"] = min(pt_tight) / s
-        result["speed_ratio_process"] = min(pt_proc) / ref
+        timing.append(("vtank run, whole process (--plots off)", vt["times"]))
+    timing += [(f"vtank {n} (bench_maneuver)", t) for n, t in bench.items()]
+    timing += [("ShipMMG simulate_mmg_3dof call, rtol 1e-8", pt_tight),
+               ("ShipMMG simulate_mmg_3dof call, rtol 1e-3", pt_def),
+               ("ShipMMG whole process (python3 start, imports)", pt_proc)]
+    timing += [(f"{name.split(',')[0]} loop, dT {row_name_dt(name)}", t)
+               for name, _, t in md_rows]
+    print("\nTimings (this machine, one core each)".ljust(w) + "wall min / median [ms]".rjust(24)
+          + "CPU min / median [ms]".rjust(24))
+    for name, t in timing:
+        print(name.ljust(w) + ms(t.wall).rjust(24) + ms(t.cpu).rjust(24))
+    result["timings_s"] = {n: t.summary() for n, t in timing}
+    ratios = {}
+    if vt:
+        ratios["process (ShipMMG python3 process / vtank run process)"] = (
+            min(pt_proc.wall) / min(vt["times"].wall), min(pt_proc.cpu) / min(vt["times"].cpu))
+    for n, t in bench.items():
+        ratios[f"simulation (ShipMMG call rtol 1e-8 / vtank {n})"] = (
+            min(pt_tight.wall) / min(t.wall), min(pt_tight.cpu) / min(t.cpu))
+        ratios[f"simulation (ShipMMG call rtol 1e-3 / vtank {n})"] = (
+            min(pt_def.wall) / min(t.wall), min(pt_def.cpu) / min(t.cpu))
+    if ratios:
+        print("\nSpeed ratios (min over repetitions)".ljust(w + 24) + "wall".rjust(12)
+              + "CPU".rjust(12))
+        for n, (rw, rc) in ratios.items():
+            print(n.ljust(w + 24) + f"{rw:11.1f}x" + f"{rc:11.1f}x")
+    result["speed_ratios_wall_cpu"] = ratios
     print(f"ShipMMG steps / right-hand sides: rtol 1e-8 {peer_tight['n_steps']} / "
           f"{peer_tight['n_rhs']}, rtol 1e-3 {peer_def['n_steps']} / {peer_def['n_rhs']}")
     for name, row, _ in md_rows:
