@@ -233,7 +233,8 @@ def _rows_to_points(rows, L):
             r = float(row["r_degps"]) * DEG * L / float(row["U_mps"])
         else:
             return None
-        out.append((float(row[dkey]), r, row.get("branch")))
+        steady = row.get("steady", 1)
+        out.append((float(row[dkey]), r, row.get("branch"), bool(steady)))
     return out
 
 
@@ -262,12 +263,14 @@ def spiral_table(doc, folder=None):
     return None
 
 
-def spiral(ts, L, doc=None, settle_fraction=0.25, folder=None):
-    """Spiral steady points (delta_deg, r') in test order, split into the two sweep branches.
+def spiral_analysis(ts, L, doc=None, settle_fraction=0.25, folder=None, sweep="delta"):
+    """Spiral steady points (delta_deg, r') in test order, split into sweep branches, and the
+    points that vtank flagged as not steady. Returns ``(branches, unsteady)``.
 
-    From metrics.json when it lists them, else from the time series: for every hold of the
-    commanded rudder angle, the mean of r' = r L / U over the last ``settle_fraction`` of the hold.
-    A new branch starts where the sweep direction of delta reverses."""
+    From the steady-state table when vtank wrote one, else from the time series: for every hold
+    of the commanded rudder angle, the mean of r' = r L / U over the last ``settle_fraction`` of
+    the hold. A new branch starts where the sweep direction reverses: of delta for the direct
+    (Dieudonne) spiral, of r' for the reverse (Bech) spiral (``sweep="r"``)."""
     pts = _rows_to_points(spiral_table(doc, folder), L)
     if pts is None:
         cmd = ts.get("delta_cmd_deg", ts["delta_deg"])
@@ -282,25 +285,31 @@ def spiral(ts, L, doc=None, settle_fraction=0.25, folder=None):
             tcut = t[a] + (1.0 - settle_fraction) * (t[b - 1] - t[a])
             sel = slice(a, b)
             mask = t[sel] >= tcut
-            pts.append((float(cmd[a]), float(np.mean(rp[sel][mask])), None))
+            pts.append((float(cmd[a]), float(np.mean(rp[sel][mask])), None, True))
+    unsteady = [(d, r) for d, r, _, ok in pts if not ok]
+    pts = [p for p in pts if p[3]]
+    if any(p[2] is not None for p in pts):
+        names = []
+        for p in pts:
+            if p[2] not in names:
+                names.append(p[2])
+        return [[(d, r) for d, r, b, _ in pts if b == n] for n in names], unsteady
+    axis = 1 if sweep == "r" else 0
     branches, current, direction = [], [], 0
-    for k, (d, r, br) in enumerate(pts):
-        if br is not None:
-            continue
+    for k, p in enumerate(pts):
         if k > 0:
-            step = np.sign(d - pts[k - 1][0])
+            step = np.sign(p[axis] - pts[k - 1][axis])
             if direction and step and step != direction:
                 branches.append(current)
                 current = [pts[k - 1][:2]]
             if step:
                 direction = step
-        current.append((d, r))
+        current.append(p[:2])
     if current:
         branches.append(current)
-    if any(p[2] is not None for p in pts):
-        names = []
-        for d, r, br in pts:
-            if br not in names:
-                names.append(br)
-        branches = [[(d, r) for d, r, b in pts if b == n] for n in names]
-    return branches
+    return branches, unsteady
+
+
+def spiral(ts, L, doc=None, settle_fraction=0.25, folder=None, sweep="delta"):
+    """The sweep branches of :func:`spiral_analysis`."""
+    return spiral_analysis(ts, L, doc, settle_fraction, folder, sweep)[0]

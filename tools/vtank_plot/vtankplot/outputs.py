@@ -153,9 +153,16 @@ class Maneuver:
 
     @property
     def title_ship(self):
-        name = self.ship.get("name", "ship")
+        name = str(self.ship.get("name", "ship"))
         scale = self.ship.get("scale")
-        return f"{name} ({scale} scale)" if isinstance(scale, str) and scale else str(name)
+        if isinstance(scale, str) and scale:
+            return f"{name} ({scale} scale)"
+        if isinstance(scale, (int, float)) and not isinstance(scale, bool):
+            if scale > 1.0 + 1e-9:
+                return f"{name} (model scale 1:{scale:.4g})"
+            if abs(scale - 1.0) <= 1e-9 and "full" not in name.lower():
+                return f"{name} (full scale)"
+        return name
 
 
 def find_maneuvers(output_dir):

@@ -264,7 +264,9 @@ def speed_drift(m, folder, written):
 
 
 def spiral(m, folder, written):
-    branches = construct.spiral(m.ts, m.L, m.doc, folder=m.folder)
+    reverse = "reverse" in str(m.maneuver.get("kind", "")).lower()
+    branches, unsteady = construct.spiral_analysis(m.ts, m.L, m.doc, folder=m.folder,
+                                                   sweep="r" if reverse else "delta")
     fig, ax = plt.subplots(figsize=(6.8, 5.2), layout="constrained")
     styles = [("o-", "#1f4e79", 4, 3), ("s--", "#c0392b", 7, 2), ("^-.", "#2e8b57", 6, 2),
               ("d:", "#8e44ad", 6, 2)]
@@ -272,13 +274,19 @@ def spiral(m, folder, written):
         d = [p[0] for p in br]
         r = [p[1] for p in br]
         fmt, col, size, z = styles[k % len(styles)]
-        sweep = "δ decreasing" if len(d) > 1 and d[-1] < d[0] else "δ increasing"
-        ax.plot(d, r, fmt, color=col, ms=size, mfc="none" if k else col, zorder=z,
-                label=f"branch {k + 1} ({sweep})")
+        swept = r if reverse else d
+        sweep = ("r′" if reverse else "δ") + (" decreasing" if len(swept) > 1 and
+                                               swept[-1] < swept[0] else " increasing")
+        label = (f"branch {k + 1} ({sweep})" if len(branches) > 1 else
+                 "steady points (r′ set by the autopilot)" if reverse else "steady points")
+        ax.plot(d, r, fmt, color=col, ms=size, mfc="none" if k else col, zorder=z, label=label)
         if len(d) > 1:
             i = len(d) // 2
             ax.annotate("", xy=(d[i], r[i]), xytext=(d[i - 1], r[i - 1]),
                         arrowprops=dict(arrowstyle="-|>", color=col, lw=1.0, mutation_scale=10))
+    if unsteady:
+        ax.plot([p[0] for p in unsteady], [p[1] for p in unsteady], "x", color="#777777",
+                ms=6, label="not steady at the end of the hold")
     ax.axhline(0.0, color="#555555", lw=0.7)
     ax.axvline(0.0, color="#555555", lw=0.7)
     width = m.metrics.get("loop_width_deg")
@@ -288,7 +296,8 @@ def spiral(m, folder, written):
     ax.set_xlabel("rudder angle δ [°] (positive to starboard)")
     ax.set_ylabel("steady non-dimensional yaw rate r′ = r L / U [-]")
     ax.legend(loc="lower right", framealpha=0.9)
-    ax.set_title(_title(m, "spiral r′ vs δ"))
+    kind = "reverse (Bech) spiral" if reverse else "spiral"
+    ax.set_title(_title(m, f"{kind}, r′ against δ"))
     _save(fig, folder, "spiral", written)
 
 

@@ -71,6 +71,8 @@ def grouped_rows(items):
 
 
 def fmt(value):
+    if value is None:
+        return "n/a"
     if isinstance(value, bool):
         return "yes" if value else "no"
     if isinstance(value, (int, float)):
