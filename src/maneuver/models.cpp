@@ -4,6 +4,8 @@
 #include "vtank/maneuver/polynomial_hull.hpp"
 #include "vtank/maneuver/wageningen_b.hpp"
 
+#include "vtank/core/error.hpp"
+
 namespace vtank::maneuver {
 namespace {
 
@@ -75,9 +77,31 @@ PolynomialTerm to_term(const TermInput &in) {
   PolynomialTerm t;
   t.coefficient = in.coefficient;
   t.u = in.u, t.v = in.v, t.r = in.r, t.phi = in.phi;
-  const auto has = [&](char c) { return in.abs.find(c) != std::string::npos; };
-  t.abs_u = has('u'), t.abs_v = has('v'), t.abs_r = has('r');
-  t.abs_phi = in.abs.find("phi") != std::string::npos;
+  // "v", "v,r", "u, phi": comma-separated variable names.
+  std::string item;
+  const auto flush = [&] {
+    if (item == "u") {
+      t.abs_u = true;
+    } else if (item == "v") {
+      t.abs_v = true;
+    } else if (item == "r") {
+      t.abs_r = true;
+    } else if (item == "phi") {
+      t.abs_phi = true;
+    } else if (!item.empty()) {
+      throw InputError("polynomial hull term: abs lists '" + item +
+                       "'; allowed: u, v, r, phi (comma-separated)");
+    }
+    item.clear();
+  };
+  for (char c : in.abs) {
+    if (c == ',') {
+      flush();
+    } else if (c != ' ') {
+      item += c;
+    }
+  }
+  flush();
   return t;
 }
 

@@ -2,7 +2,8 @@
 /// Propeller open-water thrust models K_T(J) (first quadrant), optionally four-quadrant C_T*(β).
 ///
 /// ```toml
-/// [ship.propeller.open_water]
+/// [[ship.propellers]]
+/// [ship.propellers.open_water]
 /// type = "polynomial"          # or "table", "wageningen_b"
 /// k = [0.2931, -0.2753, -0.1385]
 /// ```

@@ -16,7 +16,7 @@
 /// coefficient = -1.607
 /// v = 2
 /// r = 0
-/// abs = ["v"]                  # Y'_v|v| v'|v'|
+/// abs = "v"                    # Y'_v|v| v'|v'|
 /// ```
 #include "vtank/maneuver/hull_model.hpp"
 

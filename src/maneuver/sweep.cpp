@@ -63,6 +63,16 @@ SweepTable run_sweep(const std::vector<SweepVariant> &variants, const Simulation
   return table;
 }
 
+std::vector<SweepVariant> case_variants(const std::shared_ptr<const Ship> &ship,
+                                        const std::vector<std::shared_ptr<Maneuver>> &maneuvers,
+                                        const std::string &prefix) {
+  std::vector<SweepVariant> out;
+  for (const auto &m : maneuvers) {
+    out.push_back({prefix + m->common().name, ship, m});
+  }
+  return out;
+}
+
 std::string SweepTable::csv() const {
   std::string out = "label";
   for (const auto &c : columns) {

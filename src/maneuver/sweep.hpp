@@ -30,6 +30,11 @@ struct SweepTable {
   [[nodiscard]] std::string csv() const;
 };
 
+/// Variants of a case's maneuvers with its ship, labelled "<prefix><maneuver name>".
+std::vector<SweepVariant> case_variants(const std::shared_ptr<const Ship> &ship,
+                                        const std::vector<std::shared_ptr<Maneuver>> &maneuvers,
+                                        const std::string &prefix = "");
+
 /// Runs all variants without time series on `threads` threads (0 = hardware concurrency).
 /// A variant that fails (RunError/InputError) gets its message in `errors` and NaN metrics.
 SweepTable run_sweep(const std::vector<SweepVariant> &variants, const SimulationOptions &options,

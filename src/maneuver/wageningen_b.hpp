@@ -3,7 +3,8 @@
 /// correction (Oosterveld & van Oossanen 1975; Bernitsas, Ray & Kinley 1981).
 ///
 /// ```toml
-/// [ship.propeller.open_water]
+/// [[ship.propellers]]
+/// [ship.propellers.open_water]
 /// type = "wageningen_b"
 /// Z = 4
 /// P_D = 1.0

@@ -75,13 +75,14 @@ TEST(Case, EveryExampleParses) {
 }
 
 TEST(Case, UnknownManeuverTypeNamesTheValidOnes) {
-  const auto doc = config::Document::parse_string(R"(format_version = 1
-ship_file = "data/ships/kvlcc2_l7.toml"
+  const auto doc = config::Document::parse_string(
+      "format_version = 1\nship_file = \"" + (source_dir / "data/ships/kvlcc2_l7.toml").string() +
+          "\"\n" + R"(
 [[maneuvers]]
 type = "turning_circel"
 name = "a"
 )",
-                                                  (source_dir / "case.toml").string());
+      "case.toml");
   try {
     parse_case(doc.root());
     FAIL() << "no error";
@@ -92,13 +93,14 @@ name = "a"
 }
 
 TEST(Case, StoppingRefusedWithoutFourQuadrantData) {
-  const auto doc = config::Document::parse_string(R"(format_version = 1
-ship_file = "data/ships/kvlcc2_l7.toml"
+  const auto doc = config::Document::parse_string(
+      "format_version = 1\nship_file = \"" + (source_dir / "data/ships/kvlcc2_l7.toml").string() +
+          "\"\n" + R"(
 [[maneuvers]]
 type = "stopping"
 name = "crash_stop"
 )",
-                                                  (source_dir / "case.toml").string());
+      "case.toml");
   const Case c = parse_case(doc.root());
   try {
     (void)run_case(c, {});
