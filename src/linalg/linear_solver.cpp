@@ -9,6 +9,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <initializer_list>
+#include <utility>
 #include <vector>
 
 namespace vtank::linalg {
@@ -135,7 +137,27 @@ struct LinearSolver::Impl {
     configure(o);
   }
 
+  /// Puts defaults for the -vtank_ options prefix into PETSc's database unless the user set them
+  /// (PETSC_OPTIONS="-vtank_pc_hypre_boomeramg_P_max 2" overrides).
+  static void
+  set_default_options(std::initializer_list<std::pair<const char *, const char *>> opts) {
+    for (const auto &[k, val] : opts) {
+      const std::string key = std::string("-vtank_") + k;
+      PetscBool set = PETSC_FALSE;
+      check(PetscOptionsHasName(nullptr, nullptr, key.c_str(), &set), "PetscOptionsHasName");
+      if (!set)
+        check(PetscOptionsSetValue(nullptr, key.c_str(), val), "PetscOptionsSetValue");
+    }
+  }
+
   void configure(const SolverOptions &o) {
+    check(KSPSetOptionsPrefix(ksp, "vtank_"), "KSPSetOptionsPrefix");
+    // The true (unpreconditioned) residual norm comes for free: CG with left, BiCGStab and
+    // GMRES with right preconditioning; it drives the cheap residual estimate (Convergence).
+    conv.cheap_norm = o.solver != "direct";
+    if (o.solver == "bicgstab" || o.solver == "gmres") {
+      check(KSPSetPCSide(ksp, PC_RIGHT), "KSPSetPCSide");
+    }
     if (o.solver == "cg")
       check(KSPSetType(ksp, KSPCG), "KSPSetType");
     else if (o.solver == "bicgstab")
@@ -145,6 +167,9 @@ struct LinearSolver::Impl {
       check(KSPGMRESSetRestart(ksp, o.gmres_restart), "KSPGMRESSetRestart");
     } else
       check(KSPSetType(ksp, KSPPREONLY), "KSPSetType");
+    if (conv.cheap_norm) {
+      check(KSPSetNormType(ksp, KSP_NORM_UNPRECONDITIONED), "KSPSetNormType");
+    }
     PC pc = nullptr;
     check(KSPGetPC(ksp, &pc), "KSPGetPC");
     if (o.solver == "direct") {
@@ -156,22 +181,18 @@ struct LinearSolver::Impl {
       check(PCHYPRESetType(pc, "boomeramg"), "PCHYPRESetType");
       // 3-D settings recommended by the hypre developers (HMIS + ext+i, threshold 0.5); any
       // of them can be overridden, e.g. PETSC_OPTIONS="-vtank_pc_hypre_boomeramg_P_max 2".
-      const std::string prefix = "vtank_";
-      const std::pair<const char *, const char *> opts[] = {
-          {"pc_hypre_boomeramg_coarsen_type", "HMIS"},
-          {"pc_hypre_boomeramg_interp_type", "ext+i"},
-          {"pc_hypre_boomeramg_strong_threshold", "0.5"},
-          {"pc_hypre_boomeramg_P_max", "4"},
-          {"pc_hypre_boomeramg_agg_nl", "1"}};
-      for (const auto &[k, val] : opts) {
-        const std::string key = "-" + prefix + k;
-        PetscBool set = PETSC_FALSE;
-        check(PetscOptionsHasName(nullptr, nullptr, key.c_str(), &set), "PetscOptionsHasName");
-        if (!set)
-          check(PetscOptionsSetValue(nullptr, key.c_str(), val), "PetscOptionsSetValue");
-      }
+      set_default_options({{"pc_hypre_boomeramg_coarsen_type", "HMIS"},
+                           {"pc_hypre_boomeramg_interp_type", "ext+i"},
+                           {"pc_hypre_boomeramg_strong_threshold", "0.5"},
+                           {"pc_hypre_boomeramg_P_max", "4"},
+                           {"pc_hypre_boomeramg_agg_nl", "1"}});
     } else if (o.preconditioner == "gamg") {
       check(PCSetType(pc, PCGAMG), "PCSetType");
+      // Plain aggregation with symmetric SOR smoothing (like OpenFOAM's GAMG): cheap set-up,
+      // which pays off when the matrix changes every solve (measured in docs/fv.md).
+      set_default_options({{"pc_gamg_agg_nsmooths", "0"},
+                           {"mg_levels_ksp_type", "richardson"},
+                           {"mg_levels_pc_type", "sor"}});
     } else if (o.preconditioner == "bjacobi_ilu" || (o.preconditioner == "ilu" && !serial)) {
       check(PCSetType(pc, PCBJACOBI), "PCSetType"); // sub-blocks default to ILU(0)
     } else if (o.preconditioner == "ilu") {
