@@ -79,11 +79,11 @@ void BM_Sweep(benchmark::State &state) {
     p.common.name = "t";
     p.rudder_angle = deg_to_rad(5.0 + 0.3 * i);
     p.side = i % 2 ? "port" : "starboard";
-    variants.push_back({label("t", i), ship, std::make_shared<TurningCircle>(p)});
+    variants.push_back({label("t", i), ship, std::make_shared<TurningCircle>(p), std::nullopt});
     ZigzagParams z;
     z.common.name = "z";
     z.rudder_angle = deg_to_rad(5.0 + 0.2 * i);
-    variants.push_back({label("z", i), ship, std::make_shared<Zigzag>(z)});
+    variants.push_back({label("z", i), ship, std::make_shared<Zigzag>(z), std::nullopt});
   }
   const auto threads = static_cast<unsigned>(state.range(0));
   for (auto _ : state) {

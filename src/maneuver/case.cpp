@@ -132,6 +132,8 @@ toml::table resolve_case(const config::Table &root) {
   const config::Table table = ship_table(root, c.ship_file, holder);
   toml::table ship;
   ship_schema().parse(table, &ship);
+  // Self-contained: the ship is written inline, so the resolved case runs as it stands.
+  resolved.erase("ship_file");
   resolved.insert_or_assign("ship", std::move(ship));
   return resolved;
 }

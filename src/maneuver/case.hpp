@@ -56,7 +56,8 @@ const config::Schema<Case> &case_schema();
 /// Froude-scaled if [scaling] asks for it. InputError with file, line and key on bad input.
 Case parse_case(const config::Table &root);
 
-/// The resolved case (defaults filled in, user units), with the ship table included.
+/// The resolved case (defaults filled in, user units), self-contained: the ship table is written
+/// inline (ship_file dropped), so the resolved case runs unchanged.
 toml::table resolve_case(const config::Table &root);
 
 /// Results of a case run.

@@ -1,5 +1,8 @@
 #include "vtank/maneuver/sweep.hpp"
 
+#include "vtank/core/error.hpp"
+#include "vtank/maneuver/case.hpp"
+
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -21,7 +24,9 @@ SweepTable run_sweep(const std::vector<SweepVariant> &variants, const Simulation
   const auto worker = [&] {
     for (std::size_t i = next++; i < variants.size(); i = next++) {
       try {
-        results[i] = variants[i].maneuver->run(*variants[i].ship, opt);
+        SimulationOptions o = variants[i].options ? *variants[i].options : opt;
+        o.timeseries = false;
+        results[i] = variants[i].maneuver->run(*variants[i].ship, o);
       } catch (const std::exception &e) {
         errors[i] = e.what();
       }
@@ -68,9 +73,49 @@ std::vector<SweepVariant> case_variants(const std::shared_ptr<const Ship> &ship,
                                         const std::string &prefix) {
   std::vector<SweepVariant> out;
   for (const auto &m : maneuvers) {
-    out.push_back({prefix + m->common().name, ship, m});
+    out.push_back({prefix + m->common().name, ship, m, std::nullopt});
   }
   return out;
+}
+
+std::vector<std::vector<std::string>> sweep_grid(const std::vector<SweepAxis> &axes) {
+  std::vector<std::vector<std::string>> sets{{}};
+  for (const auto &axis : axes) {
+    if (axis.values.empty()) {
+      throw InputError("sweep axis '" + axis.key + "' has no values");
+    }
+    std::vector<std::vector<std::string>> next;
+    for (const auto &set : sets) {
+      for (const auto &value : axis.values) {
+        auto s = set;
+        s.push_back(axis.key + "=" + value);
+        next.push_back(std::move(s));
+      }
+    }
+    sets = std::move(next);
+  }
+  return sets;
+}
+
+SweepTable run_case_sweep(const config::Document &document,
+                          const std::vector<std::vector<std::string>> &override_sets,
+                          unsigned threads) {
+  std::vector<SweepVariant> variants;
+  for (const auto &set : override_sets) {
+    config::Document doc = document.clone();
+    std::string label;
+    for (const auto &assignment : set) {
+      doc.apply_override(assignment);
+      label += (label.empty() ? "" : ";") + assignment;
+    }
+    const Case c = parse_case(doc.root());
+    const auto ship = std::make_shared<const Ship>(c.ship);
+    for (auto v : case_variants(ship, c.maneuvers, label + ":")) {
+      v.options = c.simulation;
+      variants.push_back(std::move(v));
+    }
+  }
+  return run_sweep(variants, {}, threads);
 }
 
 std::string SweepTable::csv() const {

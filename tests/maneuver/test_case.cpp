@@ -9,6 +9,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 namespace vtank::maneuver {
 namespace {
@@ -109,6 +110,27 @@ name = "crash_stop"
     EXPECT_NE(std::string(e.what()).find("not available for propeller model 'polynomial'"),
               std::string::npos)
         << e.what();
+  }
+}
+
+} // namespace
+} // namespace vtank::maneuver
+
+namespace vtank::maneuver {
+namespace {
+
+TEST(Case, ResolvedCaseIsSelfContainedAndGivesTheSameResults) {
+  const auto doc = config::Document::parse_file(source_dir / "examples/02_kvlcc2_zigzag/case.toml");
+  std::ostringstream text;
+  text << resolve_case(doc.root());
+  EXPECT_EQ(text.str().find("ship_file"), std::string::npos);
+  const auto again = config::Document::parse_string(text.str(), "resolved_case.toml");
+  const Case a = parse_case(doc.root()), b = parse_case(again.root());
+  const auto ra = run_case(a, {}), rb = run_case(b, {});
+  ASSERT_EQ(ra.maneuvers.size(), rb.maneuvers.size());
+  for (std::size_t i = 0; i < ra.maneuvers.size(); ++i) {
+    EXPECT_EQ(ra.maneuvers[i].metric("first_overshoot_deg"),
+              rb.maneuvers[i].metric("first_overshoot_deg"));
   }
 }
 
