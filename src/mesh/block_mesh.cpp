@@ -181,9 +181,11 @@ PolyMesh generate_block_mesh(const BlockMeshSpec &spec) {
     }
   }
   builder.set_boundary_classifier([&face_sets](std::span<const Index> face) -> Index {
-    for (const auto &[set, patch] : face_sets) {
-      if (std::all_of(face.begin(), face.end(), [&](Index p) { return set.contains(p); })) {
-        return patch;
+    for (const auto &entry : face_sets) {
+      const auto &points_on_side = entry.first;
+      if (std::all_of(face.begin(), face.end(),
+                      [&](Index p) { return points_on_side.contains(p); })) {
+        return entry.second;
       }
     }
     return -1;
