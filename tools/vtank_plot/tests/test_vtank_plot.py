@@ -199,6 +199,33 @@ class CommandTest(unittest.TestCase):
                      if f.endswith(".tmp")]
         self.assertEqual(leftovers, [])
 
+    def test_table_only_maneuver(self):
+        """A reverse spiral has its steady-state table and no samples: spiral plot only."""
+        folder = os.path.join(self.run_dir, "spiral")
+        with open(os.path.join(folder, "timeseries.csv")) as f:
+            header = f.readline()
+        with open(os.path.join(folder, "timeseries.csv"), "w") as f:
+            f.write(header)
+        path = os.path.join(folder, "metrics.json")
+        with open(path) as f:
+            doc = json.load(f)
+        doc["maneuver"]["kind"] = "reverse_spiral"
+        doc["table"] = {"columns": ["r_prime", "delta_deg", "U_mps"],
+                        "rows": [[-0.4, -10.0, 0.5], [0.0, 0.0, 1.0], [0.4, 10.0, 0.5]]}
+        with open(path, "w") as f:
+            json.dump(doc, f)
+        p = run_tool(self.run_dir)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        self.assertTrue(os.path.exists(os.path.join(folder, "spiral.png")))
+        self.assertFalse(os.path.exists(os.path.join(folder, "trajectory.png")))
+        # without a table an empty time series is an error
+        del doc["table"]
+        with open(path, "w") as f:
+            json.dump(doc, f)
+        p = run_tool(self.run_dir)
+        self.assertEqual(p.returncode, 2)
+        self.assertIn("spiral/timeseries.csv: needs at least 2 data rows, has 0", p.stderr)
+
     def test_missing_column_names_file_and_column(self):
         path = os.path.join(self.run_dir, "zigzag_10_10_starboard", "timeseries.csv")
         with open(path) as f:

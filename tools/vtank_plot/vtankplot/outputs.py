@@ -34,8 +34,9 @@ def _fmt_path(path):
     return os.path.relpath(path) if not os.path.isabs(str(path)) else str(path)
 
 
-def read_timeseries(path, required=REQUIRED_COLUMNS):
-    """Returns ``{column: numpy array}`` sorted by time; event rows (duplicate times) are kept."""
+def read_timeseries(path, required=REQUIRED_COLUMNS, min_rows=2):
+    """Returns ``{column: numpy array}`` sorted by time; event rows (duplicate times) are kept.
+    Fewer than ``min_rows`` data rows is an error."""
     try:
         with open(path, newline="", encoding="utf-8") as f:
             rows = list(csv.reader(f))
@@ -55,8 +56,9 @@ def read_timeseries(path, required=REQUIRED_COLUMNS):
             f"{_fmt_path(path)}: line 1: missing column{'s' if len(missing) > 1 else ''} "
             + ", ".join(f"'{c}'" for c in missing)
             + f" (header has: {','.join(header)})")
-    if len(rows) < 3:
-        raise InputError(f"{_fmt_path(path)}: needs at least two data rows, has {len(rows) - 1}")
+    if len(rows) - 1 < min_rows:
+        raise InputError(f"{_fmt_path(path)}: needs at least {min_rows} data rows, has "
+                         f"{len(rows) - 1}")
     data = np.empty((len(rows) - 1, len(header)))
     for i, row in enumerate(rows[1:], start=2):
         if len(row) != len(header):
@@ -114,8 +116,11 @@ class Maneuver:
     def __init__(self, folder):
         self.folder = folder
         self.name = os.path.basename(os.path.normpath(folder))
-        self.ts = read_timeseries(os.path.join(folder, "timeseries.csv"))
         self.doc = read_json(os.path.join(folder, "metrics.json"), ("ship",))
+        # A maneuver whose result is a steady-state table (reverse spiral) may have no samples.
+        has_table = isinstance(self.doc.get("table"), (dict, list))
+        self.ts = read_timeseries(os.path.join(folder, "timeseries.csv"),
+                                  min_rows=0 if has_table else 2)
         ship = self.doc.get("ship", {})
         if not isinstance(ship, dict):
             raise InputError(f"{_fmt_path(os.path.join(folder, 'metrics.json'))}: 'ship' must be "
@@ -130,6 +135,10 @@ class Maneuver:
         self.metrics = self.doc.get("metrics") or {}
         self.imo = self.doc.get("imo") or []
         self.events = self.doc.get("events") or []
+
+    @property
+    def has_timeseries(self):
+        return len(self.ts["t_s"]) >= 2
 
     @property
     def kind(self):

@@ -64,7 +64,8 @@ def outline_times(track, L, n_max=14):
 
 
 def _title(m, what):
-    return f"{m.title_ship} — {m.name}: {what}"
+    text = f"{m.title_ship} — {m.name}: {what}"
+    return text if len(text) <= 78 else f"{m.title_ship} — {m.name}\n{what}"
 
 
 def _save(fig, folder, base, written):
@@ -77,14 +78,24 @@ def _save(fig, folder, base, written):
     written.append(base)
 
 
-def _chart_axes(ax, L):
+def _chart_axes(ax, L, along_course):
+    """Equal-aspect chart axes in m, with ship lengths on the opposite axes. ``along_course``:
+    original course to the right and starboard down (long, narrow tracks such as zigzags);
+    otherwise north up and east to the right."""
     ax.set_aspect("equal", adjustable="datalim")
-    ax.set_xlabel("y, east (starboard of the original course) [m]")
-    ax.set_ylabel("x, north (original course) [m]")
+    if along_course:
+        ax.invert_yaxis()
+        names = ("x, along the original course (north) [m]", "y, starboard (east) [m]",
+                 "x / L [-]", "y / L [-]")
+    else:
+        names = ("y, east (starboard of the original course) [m]",
+                 "x, north (original course) [m]", "y / L [-]", "x / L [-]")
+    ax.set_xlabel(names[0])
+    ax.set_ylabel(names[1])
     top = ax.secondary_xaxis("top", functions=(lambda v: v / L, lambda v: v * L))
-    top.set_xlabel("y / L [-]")
+    top.set_xlabel(names[2])
     right = ax.secondary_yaxis("right", functions=(lambda v: v / L, lambda v: v * L))
-    right.set_ylabel("x / L [-]")
+    right.set_ylabel(names[3])
 
 
 def _dimension(ax, p, q, text, color=MARK, offset=(0, 0), ha="center", rotation=0):
@@ -100,25 +111,36 @@ def _dimension(ax, p, q, text, color=MARK, offset=(0, 0), ha="center", rotation=
 def trajectory(m, folder, written):
     track = construct.Track(m.ts)
     L, B = m.L, m.B
-    fig, ax = plt.subplots(figsize=(7.2, 6.6), layout="constrained")
+    kind = m.kind
+    span_x = float(np.ptp(track.x)) + L
+    span_y = float(np.ptp(track.y)) + L
+    along = kind != "turning" and span_x > 3.0 * span_y
+    if along:
+        fig, ax = plt.subplots(figsize=(10.0, 4.2), layout="constrained")
+        chart = lambda x, y: (x, y)  # noqa: E731
+    else:
+        fig, ax = plt.subplots(figsize=(7.2, 6.6), layout="constrained")
+        chart = lambda x, y: (y, x)  # noqa: E731
     for k, tq in enumerate(outline_times(track, L)):
         x, y, psi = track.at(tq)
-        ax.add_patch(Polygon(outline_in_chart(L, B, x, y, psi), closed=True, fc=HULL_FACE,
-                             ec=HULL_EDGE, lw=0.7, zorder=2,
+        poly = outline_in_chart(L, B, x, y, psi)
+        if along:
+            poly = poly[:, ::-1]
+        ax.add_patch(Polygon(poly, closed=True, fc=HULL_FACE, ec=HULL_EDGE, lw=0.7, zorder=2,
                              label="ship outline (L × B)" if k == 0 else None))
-    ax.plot(track.y, track.x, color=TRACK, zorder=3, label="midship track")
-    kind = m.kind
+    ax.plot(*chart(track.x, track.y), color=TRACK, zorder=3, label="midship track")
     if kind == "turning":
         _mark_turning(ax, m, L)
     elif kind == "zigzag":
         z = construct.zigzag(m.ts, m.events)
         pts = [track.at(e["t"]) for e in z["executes"]]
         if pts:
-            ax.plot([p[1] for p in pts], [p[0] for p in pts], "v", color=MARK, ms=5, zorder=4,
-                    label="rudder reversal (execute)")
-    _chart_axes(ax, L)
+            ax.plot(*chart(np.array([p[0] for p in pts]), np.array([p[1] for p in pts])), "v",
+                    color=MARK, ms=5, zorder=4, label="rudder reversal (execute)")
+    _chart_axes(ax, L, along)
     ax.autoscale_view()
-    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.09), ncol=3, framealpha=0.9)
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.16 if along else -0.09), ncol=3,
+              framealpha=0.9)
     ax.set_title(_title(m, "trajectory"))
     _save(fig, folder, "trajectory", written)
 
@@ -296,8 +318,7 @@ def spiral(m, folder, written):
     ax.set_xlabel("rudder angle δ [°] (positive to starboard)")
     ax.set_ylabel("steady non-dimensional yaw rate r′ = r L / U [-]")
     ax.legend(loc="lower right", framealpha=0.9)
-    kind = "reverse (Bech) spiral" if reverse else "spiral"
-    ax.set_title(_title(m, f"{kind}, r′ against δ"))
+    ax.set_title(_title(m, "reverse (Bech) spiral, r′(δ)" if reverse else "spiral, r′(δ)"))
     _save(fig, folder, "spiral", written)
 
 
@@ -305,10 +326,11 @@ def plot_maneuver(m):
     """Writes every plot of a maneuver into its folder; returns the base names written."""
     written = []
     with plt.rc_context(STYLE):
-        trajectory(m, m.folder, written)
-        heading_rudder(m, m.folder, written)
-        yaw_rate(m, m.folder, written)
-        speed_drift(m, m.folder, written)
+        if m.has_timeseries:
+            trajectory(m, m.folder, written)
+            heading_rudder(m, m.folder, written)
+            yaw_rate(m, m.folder, written)
+            speed_drift(m, m.folder, written)
         if m.kind == "spiral":
             spiral(m, m.folder, written)
     return written

@@ -188,19 +188,21 @@ def _ship_rows(case, ship):
 
 
 def _approach_rows(maneuvers, case):
-    first = maneuvers[0]
+    first = next((m for m in maneuvers if m.has_timeseries), maneuvers[0])
     ship, ts = first.ship, first.ts
     U0 = ship.get("U0_mps")
-    if not isinstance(U0, (int, float)) or U0 <= 0:
+    if (not isinstance(U0, (int, float)) or U0 <= 0) and first.has_timeseries:
         U0 = float(ts["U_mps"][0])
+    if not isinstance(U0, (int, float)) or U0 <= 0:
+        return [("Approach speed U₀", "not recorded")]
     L = first.L
     rows = [("Approach speed U₀", f"{U0:.4g} m/s = {U0 / KNOT:.4g} kn"),
             ("Froude number Fn = U₀/√(gL)", f"{U0 / math.sqrt(G * L):.4f}"),
             ("L / U₀", f"{L / U0:.4g} s")]
-    if "n_rps" in ts:
+    if "n_rps" in ts and first.has_timeseries:
         n0 = float(ts["n_rps"][0])
         rows.append(("Propeller revolutions at approach", f"{n0:.5g} 1/s = {60 * n0:.5g} rpm"))
-    if "thrust_N" in ts:
+    if "thrust_N" in ts and first.has_timeseries:
         rows.append(("Thrust at approach", with_unit(float(ts["thrust_N"][0]), "N")))
     approach = (case or {}).get("approach")
     if isinstance(approach, dict):
