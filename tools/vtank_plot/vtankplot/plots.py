@@ -137,12 +137,29 @@ def trajectory(m, folder, written):
         if pts:
             ax.plot(*chart(np.array([p[0] for p in pts]), np.array([p[1] for p in pts])), "v",
                     color=MARK, ms=5, zorder=4, label="rudder reversal (execute)")
+    else:
+        _mark_events(ax, m, chart)
     _chart_axes(ax, L, along)
     ax.autoscale_view()
     ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.16 if along else -0.09), ncol=3,
               framealpha=0.9)
     ax.set_title(_title(m, "trajectory"))
     _save(fig, folder, "trajectory", written)
+
+
+def _mark_events(ax, m, chart, n_max=12):
+    """The maneuver's named events (rudder orders, pull-out, end, ...) on the track."""
+    shown = [e for e in m.events if isinstance(e, dict) and
+             all(isinstance(e.get(k), (int, float)) for k in ("x_m", "y_m"))][:n_max]
+    for k, e in enumerate(shown):
+        px, py = chart(float(e["x_m"]), float(e["y_m"]))
+        ax.plot(px, py, "o", color=MARK, ms=4, zorder=5, label="events" if k == 0 else None)
+        t = e.get("t_s")
+        text = str(e.get("name", "")).replace("_", " ")
+        if isinstance(t, (int, float)):
+            text += f" (t = {t:.4g} s)"
+        ax.annotate(text, xy=(px, py), xytext=(6, 4), textcoords="offset points", fontsize=7,
+                    color=MARK)
 
 
 def _mark_turning(ax, m, L):
