@@ -32,3 +32,29 @@ INSTANTIATE_TEST_SUITE_P(
 
 } // namespace
 } // namespace vtank::fv::test
+
+namespace vtank::fv::test {
+namespace {
+
+// 2-D case (one cell thick, front/back "empty"): φ independent of z, u in the plane.
+TEST(MmsOrder2d, CentralOnDistortedQuadsWithEmptyPatches) {
+  Manufactured ms;
+  ms.c = 0.0;
+  ms.u = Vec3(1.0, 0.5, 0.0);
+  auto mesh_2d = [](Index n) {
+    return mesh::distort_mesh(mesh::box_mesh(Vec3::Zero(), Vec3(1.0, 1.0, 0.1), {n, n, 1},
+                                             mesh::CellKind::hexahedra, {1.0, 1.0, 1.0}, true),
+                              0.15, 99u);
+  };
+  const auto coarse = solve_mms(mesh_2d(16), "central", ms);
+  const auto fine = solve_mms(mesh_2d(32), "central", ms);
+  // h from the cell area: the cube root of the volume would mix in the fixed thickness.
+  const double p = std::log(coarse.error / fine.error) / std::log(2.0);
+  std::printf("[mms] 2-D distorted central L2 %.3e -> %.3e order %.3f\n", coarse.error, fine.error,
+              p);
+  EXPECT_GE(p, 1.9);
+  EXPECT_LE(p, 2.5);
+}
+
+} // namespace
+} // namespace vtank::fv::test
