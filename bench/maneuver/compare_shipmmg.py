@@ -100,7 +100,8 @@ def run_peer(args, P, n_rps, U0, final_heading_deg, reps, rtol, atol, instant_ru
 
     stop = heading_event(final_heading_deg * DEG)
     stop.terminal = True
-    events = [heading_event(0.5 * math.pi), heading_event(math.pi), stop]
+    half = heading_event((final_heading_deg - 180.0) * DEG)
+    events = [heading_event(0.5 * math.pi), heading_event(math.pi), stop, half]
     times, sol = Timings(), None
     for _ in range(reps):
         with times.measure():
@@ -110,24 +111,25 @@ def run_peer(args, P, n_rps, U0, final_heading_deg, reps, rtol, atol, instant_ru
     if sol.status != 1:
         raise SystemExit(f"ShipMMG did not reach {final_heading_deg} deg within t_end = {t_end} s "
                          f"({sol.message}); raise --t-end")
-    (t90, t180, tf), (y90, y180, _) = [[e[0] for e in sol.t_events], [e[0] for e in sol.y_events]]
+    (t90, t180, tf), (y90, y180, yf) = [[e[0] for e in sol.t_events[:3]],
+                                        [e[0] for e in sol.y_events[:3]]]
     out = {"t90_s": float(t90), "t180_s": float(t180), "t_final_s": float(tf),
            "advance_L": float(y90[3] / L), "transfer_L": float(y90[4] / L),
            "tactical_diameter_L": float(y180[4] / L), "n_rhs": int(sol.nfev),
            "n_steps": int(len(sol.t) - 1), "delta_max_deg": None}
-    # steady values over the last 360 deg of heading change
+    # dense track (for the distance to vtank's) and the largest rudder angle after the spline
     tt = np.linspace(0.0, tf, 20001)
     Y = sol.sol(tt)
-    u, v, r, x, y, psi, dl = Y[0], Y[1], Y[2], Y[3], Y[4], Y[5], Y[6]
+    x, y, dl = Y[3], Y[4], Y[6]
     out["delta_max_deg"] = float(np.max(dl) / DEG)
-    sel = psi >= psi[-1] - 2.0 * math.pi
-    if psi[-1] >= 2.5 * math.pi:
-        A = np.column_stack([2 * x[sel], 2 * y[sel], np.ones(np.count_nonzero(sel))])
-        (xc, yc, c), *_ = np.linalg.lstsq(A, x[sel] ** 2 + y[sel] ** 2, rcond=None)
-        out["steady_diameter_L"] = float(2.0 * math.sqrt(c + xc * xc + yc * yc) / L)
-        U = np.hypot(u[sel], v[sel])
-        out["steady_speed_ratio"] = float(np.mean(U) / U0)
-        out["steady_r_prime"] = float(np.mean(r[sel] * L / U))
+    if final_heading_deg >= 360.0 and len(sol.y_events[3]):
+        # as vtank: the distance between the positions 180 deg apart at the end of the turn, and
+        # the speed and r' at the end
+        yh = sol.y_events[3][0]
+        out["steady_diameter_L"] = float(math.hypot(yf[3] - yh[3], yf[4] - yh[4]) / L)
+        Uf = math.hypot(yf[0], yf[1])
+        out["steady_speed_ratio"] = float(Uf / U0)
+        out["steady_r_prime"] = float(yf[2] * L / Uf)
     out["track"] = (tt, x, y)
     return times, out
 

@@ -71,12 +71,14 @@ def run(P, n_rps, U0, final_heading_deg, rudder_rate_degps, dT, rho=1000.0, t_en
     if 180 in crossings:
         out.update(t180_s=crossings[180][0], tactical_diameter_L=crossings[180][2] / L)
     h = np.array(hist)
-    sel = h[:, 3] >= h[-1, 3] - 2 * math.pi
-    if h[-1, 3] >= 2.5 * math.pi and np.count_nonzero(sel) > 8:
-        A = np.column_stack([2 * h[sel, 1], 2 * h[sel, 2], np.ones(np.count_nonzero(sel))])
-        (xc, yc, c), *_ = np.linalg.lstsq(A, h[sel, 1] ** 2 + h[sel, 2] ** 2, rcond=None)
-        out["steady_diameter_L"] = float(2.0 * math.sqrt(c + xc * xc + yc * yc) / L)
-        out["steady_speed_ratio"] = float(np.mean(h[sel, 4]) / U0)
+    if final_heading_deg >= 360.0:
+        # as vtank: positions 180 deg apart at the end of the turn (linear between steps)
+        target = h[-1, 3] - math.pi
+        j = int(np.searchsorted(h[:, 3], target))
+        f = (target - h[j - 1, 3]) / (h[j, 3] - h[j - 1, 3])
+        xh, yh = (h[j - 1, 1:3] + f * (h[j, 1:3] - h[j - 1, 1:3]))
+        out["steady_diameter_L"] = float(math.hypot(h[-1, 1] - xh, h[-1, 2] - yh) / L)
+        out["steady_speed_ratio"] = float(h[-1, 4] / U0)
     # straight-course check of its wake formula: u-acceleration at the approach point
     udot = mmg.step(X=np.array([U0, 0.0, 0.0]), vessel=vessel, dT=1.0, nps=n_rps, delta=0.0,
                     psi=0.0)[0]
