@@ -325,7 +325,20 @@ def main(argv=None):
                                                   dT, rho=args.rho, t_end=args.t_end)
             md_rows.append((f"mmgdynamics pstep, explicit Euler dT {dT:g} s", row, t))
         rows += [(name, row) for name, row, _ in md_rows]
-    result = {"case": {"u0_mps": args.u0, "n_rps": n_used, "n_self_propulsion_rps": n_sp,
+    # Independent reference of the MMG standard (mmg_reference.py), then with ShipMMG's wake
+    # model and reference point put in one at a time: attributes the vtank-ShipMMG difference.
+    import mmg_reference
+    ref_rows = []
+    for label, wake, refp in (("standard MMG", "standard", "midship"),
+                              ("+ ShipMMG wake exp(-4 beta_P^2)", "exp4", "midship"),
+                              ("+ ShipMMG beta/U from v - x_G r", "standard", "shipmmg"),
+                              ("+ both (ShipMMG's model)", "exp4", "shipmmg")):
+        ref_rows.append((f"reference (DOP853 1e-11): {label}",
+                         mmg_reference.turning(P, n_used, args.u0, final, args.rudder_rate,
+                                               rho=args.rho, wake=wake, reference=refp,
+                                               t_end=args.t_end)))
+    rows += ref_rows
+    result = {"reference": {n: r for n, r in ref_rows}, "case": {"u0_mps": args.u0, "n_rps": n_used, "n_self_propulsion_rps": n_sp,
                        "final_heading_deg": final, "rudder_rate_degps": args.rudder_rate},
               "peer": {k: {kk: vv for kk, vv in v.items() if kk != "track"}
                        for k, v in (("tight", peer_tight), ("default", peer_def),
@@ -347,7 +360,7 @@ def main(argv=None):
                   "t180_s": vtank_metric(d, "time_to_180_s", "t180_s", "time_to_180deg_s")}
         rows.insert(0, (f"vtank ({vt['name']})", vt_row))
         result["vtank"] = {"metrics": vt_row, "maneuver": vt["name"]}
-    w = 48
+    w = 58
     print("Metrics".ljust(w) + "".join(f"{c[1]:>20}" for c in cols))
     for name, row in rows:
         print(name.ljust(w) + "".join(f"{row.get(k):20.4f}" if row.get(k) is not None
@@ -367,6 +380,15 @@ def main(argv=None):
                         np.interp(tv, tt, py) - (ts["y_m"][sel] - ts["y_m"][sel][0]))
         print(f"largest distance between the two tracks at equal time: {dist.max() / L:.4f} L")
         result["track_distance_max_L"] = float(dist.max() / L)
+        keys = [k for k, _ in cols if k.endswith("_L") or k == "steady_speed_ratio"]
+        dv = max(abs(vt_row[k] - ref_rows[0][1][k]) for k in keys if vt_row.get(k) is not None)
+        dp = max(abs(peer_tight[k] - ref_rows[3][1][k]) for k in keys)
+        print(f"vtank vs the independent reference (standard MMG): largest difference {dv:.2e} "
+              "(L, or U/U0)")
+        print(f"ShipMMG (rtol 1e-8) vs the reference with ShipMMG's wake and reference point: "
+              f"{dp:.2e}")
+        result["vtank_vs_reference_max"] = dv
+        result["shipmmg_vs_reference_with_its_model_max"] = dp
     print(f"\nShipMMG rudder input after its cubic spline: max {peer_tight['delta_max_deg']:.4f} "
           "deg (ordered 35 deg)")
 
