@@ -45,6 +45,20 @@ void BM_BodyRk4Step(benchmark::State &state) {
 }
 BENCHMARK(BM_BodyRk4Step);
 
+// Floor: free body without added mass or CG offset, gravity only.
+void BM_BodyRk4StepGravityOnly(benchmark::State &state) {
+  const MassProperties mp = MassProperties::box(1000.0, 4.0, 1.0, 1.0);
+  RigidBody body(mp);
+  body.loads().add(std::make_unique<Gravity>(mp.mass, mp.cg));
+  BodyRk4 rk(body);
+  rk.reset(0.0, moving());
+  for (auto _ : state) {
+    rk.step(1e-3);
+    benchmark::DoNotOptimize(rk.y());
+  }
+}
+BENCHMARK(BM_BodyRk4StepGravityOnly);
+
 void BM_BodyDopri5Step(benchmark::State &state) {
   const RigidBody body = analytic_body();
   AdaptiveOptions options;

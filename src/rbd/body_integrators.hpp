@@ -32,10 +32,11 @@ struct ChartRhs {
     Pose pose;
     pose.position = base.position + xi.segment<3>(0);
     pose.orientation = base.orientation * exp_map(Vec3(xi.segment<3>(3)));
-    const Dynamics d = body->evaluate(t, pose, xi.tail<6>(), external);
-    dxi.segment<3>(0) = pose.orientation * Vec3(d.velocity.head<3>());
-    dxi.segment<3>(3) = right_jacobian_inverse_times(xi.segment<3>(3), d.velocity.tail<3>());
-    dxi.tail<6>() = d.quasi_acceleration;
+    Vec6 nu, wdot;
+    body->rates(t, pose, xi.tail<6>(), external, nu, wdot);
+    dxi.segment<3>(0) = pose.orientation * Vec3(nu.head<3>());
+    dxi.segment<3>(3) = right_jacobian_inverse_times(xi.segment<3>(3), nu.tail<3>());
+    dxi.tail<6>() = wdot;
   }
   [[nodiscard]] BodyState state(double t, const ChartState &xi) const {
     return body->consistent_state(t, base.plus(Vec3(xi.segment<3>(0)), Vec3(xi.segment<3>(3))),

@@ -61,6 +61,25 @@ Dynamics RigidBody::evaluate(double t, const Pose &pose, const Vec6 &w,
   return d;
 }
 
+void RigidBody::rates(double t, const Pose &pose, const Vec6 &w, const Vec6 &external,
+                      Vec6 &velocity, Vec6 &quasi_acceleration) const {
+  if (!constraint_.is_free_body()) {
+    const Dynamics d = evaluate(t, pose, w, external);
+    velocity = d.velocity;
+    quasi_acceleration = d.quasi_acceleration;
+    return;
+  }
+  velocity = w;
+  Vec6 tau = external;
+  const BodyState state{pose, w};
+  for (std::size_t i = 0; i < loads_.size(); ++i)
+    loads_[i].accumulate(t, state, tau);
+  const Vec6 momentum = m_ * w;
+  tau -= kirchhoff_coriolis(w, momentum, mass_.munk_moment ? momentum : Vec6(m_rb_ * w),
+                            mass_.munk_moment);
+  quasi_acceleration.noalias() = m_inverse_ * tau;
+}
+
 BodyState RigidBody::consistent_state(double t, const Pose &pose, const Vec6 &w) const {
   if (constraint_.is_free_body())
     return {pose, w};

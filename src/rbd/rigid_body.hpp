@@ -36,6 +36,9 @@ public:
   /// generalized force (body axes at O), e.g. the CFD force integration.
   [[nodiscard]] Dynamics evaluate(double t, const Pose &pose, const Vec6 &w,
                                   const Vec6 &external = Vec6::Zero()) const;
+  /// The part of evaluate() integrators need: nu and dw/dt (no reactions, no copies).
+  void rates(double t, const Pose &pose, const Vec6 &w, const Vec6 &external, Vec6 &velocity,
+             Vec6 &quasi_acceleration) const;
   /// Same at a body state (w from its velocity).
   [[nodiscard]] Dynamics evaluate(double t, const BodyState &state,
                                   const Vec6 &external = Vec6::Zero()) const {

@@ -6,6 +6,16 @@
 #include <cmath>
 
 namespace vtank::rbd {
+namespace {
+
+// Body components of the earth unit vector Z: the third row of T (body -> earth) for a unit
+// quaternion, without forming the rotation.
+Vec3 earth_z_in_body(const Quat &q) {
+  return Vec3(2.0 * (q.x() * q.z() - q.w() * q.y()), 2.0 * (q.y() * q.z() + q.w() * q.x()),
+              1.0 - 2.0 * (q.x() * q.x() + q.y() * q.y()));
+}
+
+} // namespace
 
 Gravity::Gravity(double mass, const Vec3 &cg, double g) : weight_(mass * g), cg_(cg) {
   if (!(mass > 0.0) || !(g >= 0.0))
@@ -14,12 +24,12 @@ Gravity::Gravity(double mass, const Vec3 &cg, double g) : weight_(mass * g), cg_
 
 Wrench Gravity::wrench(double, const BodyState &state) const {
   // Body components of -W e_Z: no rotation of the point needed.
-  const Vec3 force = state.pose.orientation.conjugate() * Vec3(0.0, 0.0, -weight_);
+  const Vec3 force = -weight_ * earth_z_in_body(state.pose.orientation);
   return Wrench::force_at(force, cg_, Frame::body);
 }
 
 void Gravity::accumulate(double, const BodyState &state, Vec6 &tau) const {
-  const Vec3 force = state.pose.orientation.conjugate() * Vec3(0.0, 0.0, -weight_);
+  const Vec3 force = -weight_ * earth_z_in_body(state.pose.orientation);
   tau.head<3>() += force;
   tau.tail<3>() += cg_.cross(force);
 }
@@ -31,12 +41,12 @@ Buoyancy::Buoyancy(double volume, const Vec3 &centre, double density, double g)
 }
 
 Wrench Buoyancy::wrench(double, const BodyState &state) const {
-  const Vec3 force = state.pose.orientation.conjugate() * Vec3(0.0, 0.0, force_);
+  const Vec3 force = force_ * earth_z_in_body(state.pose.orientation);
   return Wrench::force_at(force, centre_, Frame::body);
 }
 
 void Buoyancy::accumulate(double, const BodyState &state, Vec6 &tau) const {
-  const Vec3 force = state.pose.orientation.conjugate() * Vec3(0.0, 0.0, force_);
+  const Vec3 force = force_ * earth_z_in_body(state.pose.orientation);
   tau.head<3>() += force;
   tau.tail<3>() += centre_.cross(force);
 }
@@ -52,7 +62,7 @@ Wrench HydrostaticRestoring::wrench(double, const BodyState &state) const {
   const Vec3 restoring = -c_ * Vec3(state.pose.position.z() - z_eq_, e.roll, e.pitch);
   Wrench w;
   w.frame = Frame::body;
-  w.force = state.pose.orientation.conjugate() * Vec3(0.0, 0.0, restoring(0));
+  w.force = restoring(0) * earth_z_in_body(state.pose.orientation);
   w.moment = Vec3(restoring(1), restoring(2), 0.0);
   return w;
 }

@@ -198,6 +198,51 @@ TEST(Constraint, PureSwayAndForcedHeaveReactions) {
   }
 }
 
+TEST(Constraint, PureYawAndForcedRollReactions) {
+  const double m = 30.0, speed = 1.2, yaw_amplitude = 0.2, roll_amplitude = 0.15, omega = 1.3;
+  const MassProperties mp = MassProperties::box(m, 2.0, 0.5, 0.4);
+  const Mat3 inertia = mp.inertia_cg;
+  // Pure yaw: u = U, v = 0, psi = psi_a sin(omega t): Y = m U r, N = I_z dr/dt.
+  {
+    const RigidBody body(mp, Constraint::prescribed(TranslationAxes::horizontal,
+                                                    std::make_shared<HarmonicMotion>(
+                                                        pure_yaw(speed, yaw_amplitude, omega))));
+    BodyRk4 rk(body);
+    rk.reset(0.0, BodyState{});
+    for (int i = 0; i < 1000; ++i) {
+      rk.step(0.005);
+      const double t = rk.t();
+      const double r = yaw_amplitude * omega * std::cos(omega * t);
+      const double dr = -yaw_amplitude * omega * omega * std::sin(omega * t);
+      EXPECT_NEAR(rk.y().pose.euler().yaw, yaw_amplitude * std::sin(omega * t), 1e-10);
+      EXPECT_NEAR(rk.y().velocity(1), 0.0, 1e-12); // no drift along the path
+      const Dynamics d = body.evaluate(t, rk.y());
+      EXPECT_NEAR(d.reaction(1), m * speed * r, 1e-9);
+      EXPECT_NEAR(d.reaction(5), inertia(2, 2) * dr, 1e-9);
+    }
+  }
+  // Forced roll against linear restoring C44: K = I_x phi'' + C44 phi.
+  {
+    const double c44 = 400.0;
+    RigidBody body(mp, Constraint::prescribed(
+                           TranslationAxes::earth,
+                           std::make_shared<HarmonicMotion>(forced_roll(roll_amplitude, omega))));
+    Mat3 c = Mat3::Zero();
+    c(1, 1) = c44;
+    body.loads().add(std::make_unique<HydrostaticRestoring>(c, 0.0));
+    BodyRk4 rk(body);
+    rk.reset(0.0, BodyState{});
+    for (int i = 0; i < 1000; ++i) {
+      rk.step(0.005);
+      const double t = rk.t();
+      const double phi = roll_amplitude * std::sin(omega * t);
+      EXPECT_NEAR(rk.y().pose.euler().roll, phi, 1e-10);
+      const Dynamics d = body.evaluate(t, rk.y());
+      EXPECT_NEAR(d.reaction(3), -inertia(0, 0) * omega * omega * phi + c44 * phi, 1e-8);
+    }
+  }
+}
+
 TEST(Constraint, FreeToHeaveAndPitchOscillatesAtTheHeaveNaturalPeriod) {
   // Towed at constant speed in horizontal axes, heave and pitch free, other DOFs held.
   const double m = 40.0, a33 = 20.0, c33 = 2000.0, c55 = 900.0;

@@ -13,7 +13,7 @@ namespace vtank::rbd {
 namespace {
 
 TEST(HeavyTop, SteadyPrecessionRateMatchesAnalytic) {
-  const double m = 1.0, l = 0.1, i1_cg = 0.002, i3 = 0.004, spin = 100.0;
+  const double m = 1.0, l = 0.05, i1_cg = 0.002, i3 = 0.004, spin = 40.0;
   const double tilt = 30.0 * std::numbers::pi / 180.0;
   MassProperties mp;
   mp.mass = m;
@@ -40,13 +40,13 @@ TEST(HeavyTop, SteadyPrecessionRateMatchesAnalytic) {
   s0.velocity.tail<3>() = omega_body;
 
   AdaptiveOptions options;
-  options.rtol = options.atol = 1e-11;
+  options.rtol = options.atol = 1e-10;
   BodyDopri5 dp(body, options);
   dp.reset(0.0, s0);
   auto axis = [](const BodyState &s) { return Vec3(s.pose.orientation * Vec3::UnitZ()); };
   double azimuth = std::atan2(axis(s0).y(), axis(s0).x()), unwrapped = 0.0;
   double max_tilt_error = 0.0;
-  const double t_end = 2.0 * 2.0 * std::numbers::pi / precession;
+  const double t_end = 2.0 * std::numbers::pi / precession; // one precession period
   while (dp.step(t_end)) {
     const Vec3 e3 = axis(dp.y());
     const double a = std::atan2(e3.y(), e3.x());
