@@ -116,17 +116,29 @@ PolyMesh generate_block_mesh(const BlockMeshSpec &spec) {
     hi = hi.cwiseMax(x);
   }
   const double tol = 1e-9 * std::max((hi - lo).maxCoeff(), 1e-300);
-  std::map<std::array<long long, 3>, Index> merged;
-  std::vector<Index> raw_to_point(raw.size());
+  // Merge coincident nodes: sort by rounded coordinates, first of each run wins.
+  std::vector<std::pair<std::array<long long, 3>, std::size_t>> keyed(raw.size());
   for (std::size_t i = 0; i < raw.size(); ++i) {
-    const std::array<long long, 3> key{std::llround(raw[i].x() / tol),
-                                       std::llround(raw[i].y() / tol),
-                                       std::llround(raw[i].z() / tol)};
-    const auto [it, inserted] = merged.emplace(key, static_cast<Index>(points.size()));
-    if (inserted) {
-      points.push_back(raw[i]);
+    keyed[i] = {{std::llround(raw[i].x() / tol), std::llround(raw[i].y() / tol),
+                 std::llround(raw[i].z() / tol)},
+                i};
+  }
+  std::sort(keyed.begin(), keyed.end());
+  std::vector<Index> raw_to_point(raw.size());
+  std::vector<std::size_t> first_of(raw.size());
+  for (std::size_t k = 0; k < keyed.size(); ++k) {
+    const bool same = k > 0 && keyed[k].first == keyed[k - 1].first;
+    first_of[keyed[k].second] = same ? first_of[keyed[k - 1].second] : keyed[k].second;
+  }
+  // Number the points in generation order (deterministic, block by block).
+  std::vector<Index> id_of_raw(raw.size(), -1);
+  for (std::size_t i = 0; i < raw.size(); ++i) {
+    const std::size_t f = first_of[i];
+    if (id_of_raw[f] < 0) {
+      id_of_raw[f] = static_cast<Index>(points.size());
+      points.push_back(raw[f]);
     }
-    raw_to_point[i] = it->second;
+    raw_to_point[i] = id_of_raw[f];
   }
   builder.set_points(points);
 

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <compare>
+#include <cstdint>
 #include <numeric>
 
 namespace vtank::mesh {
@@ -135,21 +136,39 @@ PolyMesh MeshBuilder::build() const {
         keys.data() + face_offsets_[f],
         static_cast<std::size_t>(face_offsets_[f + 1] - face_offsets_[f]));
   };
-  std::vector<std::size_t> order(n_cell_faces);
-  std::iota(order.begin(), order.end(), 0U);
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    const auto ka = key_of(a);
-    const auto kb = key_of(b);
-    if (ka.size() != kb.size()) {
-      return ka.size() < kb.size();
+  // Bucket the faces by their smallest node (counting sort), then pair equal keys inside each
+  // bucket: linear time, and a bucket holds only the few faces around one node.
+  std::vector<Index> bucket_start(points_.size() + 1, 0);
+  for (std::size_t f = 0; f < n_cell_faces; ++f) {
+    const Index lowest = key_of(f).front();
+    if (lowest < 0 || static_cast<std::size_t>(lowest) >= points_.size()) {
+      throw InputError("mesh: cell " + std::to_string(face_cell[f]) + " refers to point " +
+                       std::to_string(lowest) + " (" + std::to_string(points_.size()) + " points)");
     }
-    const auto cmp =
-        std::lexicographical_compare_three_way(ka.begin(), ka.end(), kb.begin(), kb.end());
-    if (cmp != 0) {
-      return cmp < 0;
+    ++bucket_start[static_cast<std::size_t>(lowest) + 1];
+  }
+  for (std::size_t p = 1; p < bucket_start.size(); ++p) {
+    bucket_start[p] += bucket_start[p - 1];
+  }
+  std::vector<std::uint32_t> order(n_cell_faces);
+  {
+    std::vector<Index> fill(bucket_start.begin(), bucket_start.end() - 1);
+    for (std::size_t f = 0; f < n_cell_faces; ++f) {
+      order[static_cast<std::size_t>(fill[static_cast<std::size_t>(key_of(f).front())]++)] =
+          static_cast<std::uint32_t>(f);
     }
-    return a < b;
-  });
+  }
+  const std::size_t max_node = [&] {
+    std::size_t m = 0;
+    for (Index v : face_nodes_) {
+      m = std::max(m, static_cast<std::size_t>(v));
+    }
+    return m;
+  }();
+  if (!face_nodes_.empty() && max_node >= points_.size()) {
+    throw InputError("mesh: a cell refers to point " + std::to_string(max_node) + " (" +
+                     std::to_string(points_.size()) + " points)");
+  }
 
   struct OutFace {
     Index owner;
@@ -162,37 +181,51 @@ PolyMesh MeshBuilder::build() const {
   const Index fallback = default_patch_;
   auto patches = patches_;
   Index default_patch = fallback;
-  for (std::size_t i = 0; i < order.size();) {
-    std::size_t j = i + 1;
-    while (j < order.size() && std::ranges::equal(key_of(order[i]), key_of(order[j]))) {
-      ++j;
-    }
-    const std::size_t a = order[i];
-    if (j - i > 2) {
-      throw InputError("mesh: face with points " + std::to_string(key_of(a)[0]) + ", " +
-                       std::to_string(key_of(a)[1]) + ", ... is shared by " +
-                       std::to_string(j - i) + " cells (duplicate face)");
-    }
-    if (j - i == 2) {
-      const std::size_t b = order[i + 1];
-      const Index ca = face_cell[a];
-      const Index cb = face_cell[b];
-      if (ca == cb) {
-        throw InputError("mesh: cell " + std::to_string(ca) + " has a duplicate face");
+  std::vector<std::uint32_t> group;
+  std::vector<char> used;
+  for (std::size_t p = 0; p + 1 < bucket_start.size(); ++p) {
+    const auto b0 = static_cast<std::size_t>(bucket_start[p]);
+    const auto b1 = static_cast<std::size_t>(bucket_start[p + 1]);
+    used.assign(b1 - b0, 0);
+    for (std::size_t i = b0; i < b1; ++i) {
+      if (used[i - b0] != 0) {
+        continue;
       }
-      internal.push_back(ca < cb ? OutFace{ca, cb, -1, a} : OutFace{cb, ca, -1, b});
-    } else {
-      std::vector<Index> k(key_of(a).begin(), key_of(a).end());
-      const auto it = tags_.find(k);
+      group.assign(1, order[i]);
+      for (std::size_t j = i + 1; j < b1; ++j) {
+        if (used[j - b0] == 0 && std::ranges::equal(key_of(order[i]), key_of(order[j]))) {
+          group.push_back(order[j]);
+          used[j - b0] = 1;
+        }
+      }
+      const std::size_t a = group[0];
+      if (group.size() > 2) {
+        throw InputError("mesh: face with points " + std::to_string(key_of(a)[0]) + ", " +
+                         std::to_string(key_of(a)[1]) + ", ... is shared by " +
+                         std::to_string(group.size()) + " cells (duplicate face)");
+      }
+      if (group.size() == 2) {
+        const std::size_t b = group[1];
+        const Index ca = face_cell[a];
+        const Index cb = face_cell[b];
+        if (ca == cb) {
+          throw InputError("mesh: cell " + std::to_string(ca) + " has a duplicate face");
+        }
+        internal.push_back(ca < cb ? OutFace{ca, cb, -1, a} : OutFace{cb, ca, -1, b});
+        continue;
+      }
       Index patch = -1;
-      if (it != tags_.end()) {
-        patch = it->second;
-      } else if (classifier_ &&
-                 (patch = classifier_(std::span<const Index>(
-                      face_nodes_.data() + face_offsets_[a],
-                      static_cast<std::size_t>(face_offsets_[a + 1] - face_offsets_[a])))) >= 0) {
-        // classified
-      } else {
+      if (!tags_.empty()) {
+        const std::vector<Index> k(key_of(a).begin(), key_of(a).end());
+        const auto it = tags_.find(k);
+        patch = it != tags_.end() ? it->second : -1;
+      }
+      if (patch < 0 && classifier_) {
+        patch = classifier_(std::span<const Index>(
+            face_nodes_.data() + face_offsets_[a],
+            static_cast<std::size_t>(face_offsets_[a + 1] - face_offsets_[a])));
+      }
+      if (patch < 0) {
         if (default_patch < 0) {
           patches.emplace_back("defaultFaces", "wall");
           default_patch = static_cast<Index>(patches.size() - 1);
@@ -201,7 +234,6 @@ PolyMesh MeshBuilder::build() const {
       }
       boundary.push_back({face_cell[a], -1, patch, a});
     }
-    i = j;
   }
   std::sort(internal.begin(), internal.end(), [](const OutFace &x, const OutFace &y) {
     return x.owner != y.owner ? x.owner < y.owner : x.neighbour < y.neighbour;

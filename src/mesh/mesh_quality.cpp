@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <numbers>
 #include <sstream>
 
@@ -210,16 +209,34 @@ QualityReport check_mesh_quality(const PolyMesh &m, std::size_t max_messages) {
 
   {
     Messages duplicate_errors{r.errors, max_messages, "duplicate faces"};
-    std::map<std::vector<Index>, Index> seen;
+    // Faces bucketed by their smallest point; equal point sets can only meet in one bucket.
+    std::vector<std::vector<Index>> keys(uz(m.n_faces()));
+    std::vector<Index> start(uz(m.n_points()) + 1, 0);
     for (Index f = 0; f < m.n_faces(); ++f) {
       const auto pts = m.face_points(f);
-      std::vector<Index> key(pts.begin(), pts.end());
-      std::sort(key.begin(), key.end());
-      const auto [it, inserted] = seen.emplace(std::move(key), f);
-      if (!inserted) {
-        duplicate_errors.add("faces " + std::to_string(it->second) + " and " + std::to_string(f) +
-                             " at " + at(m.face_centre(f)) +
-                             " have the same points (duplicate face)");
+      keys[uz(f)].assign(pts.begin(), pts.end());
+      std::sort(keys[uz(f)].begin(), keys[uz(f)].end());
+      ++start[uz(keys[uz(f)].front()) + 1];
+    }
+    for (std::size_t p = 1; p < start.size(); ++p) {
+      start[p] += start[p - 1];
+    }
+    std::vector<Index> bucket(uz(m.n_faces()));
+    std::vector<Index> fill(start.begin(), start.end() - 1);
+    for (Index f = 0; f < m.n_faces(); ++f) {
+      bucket[uz(fill[uz(keys[uz(f)].front())]++)] = f;
+    }
+    for (std::size_t p = 0; p + 1 < start.size(); ++p) {
+      for (Index i = start[p]; i < start[p + 1]; ++i) {
+        for (Index j = i + 1; j < start[p + 1]; ++j) {
+          const Index a = std::min(bucket[uz(i)], bucket[uz(j)]);
+          const Index b = std::max(bucket[uz(i)], bucket[uz(j)]);
+          if (keys[uz(a)] == keys[uz(b)]) {
+            duplicate_errors.add("faces " + std::to_string(a) + " and " + std::to_string(b) +
+                                 " at " + at(m.face_centre(b)) +
+                                 " have the same points (duplicate face)");
+          }
+        }
       }
     }
   }
