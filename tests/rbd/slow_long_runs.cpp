@@ -1,5 +1,7 @@
-// Long free runs (label slow: about a second optimised, too slow for Debug + ASan):
-// orientation stays a rotation to round-off over 10^6 steps of each body integrator.
+// Long free runs (label slow: about 2 s optimised, minutes in Debug + ASan): torque-free
+// invariants over 10^5 steps, and the orientation stays a rotation to round-off over 10^6
+// steps of each body integrator.
+#include "free_body_cases.hpp"
 #include "vtank/rbd/body_integrators.hpp"
 #include "vtank/rbd/predictor_corrector.hpp"
 
@@ -26,6 +28,12 @@ BodyState tumbling_state() {
 double orthonormality_error(const Quat &q) {
   const Mat3 r = q.toRotationMatrix();
   return (r.transpose() * r - Mat3::Identity()).cwiseAbs().maxCoeff();
+}
+
+TEST(LongRun, TorqueFreeRk4InvariantsOver1e5Steps) { cases::check_rk4_invariants(100000); }
+
+TEST(LongRun, TorqueFreePredictorCorrectorBoundedOver1e5Steps) {
+  cases::check_predictor_corrector_bounded(100000);
 }
 
 TEST(LongRun, Rk4QuaternionStaysUnitOverMillionSteps) {

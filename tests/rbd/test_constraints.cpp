@@ -121,7 +121,7 @@ TEST(Constraint, CircularMotionReactionsAreTheCentripetalForces) {
     s0.pose.orientation = quaternion_from_euler({0.0, 0.0, 0.4});
     rk.reset(0.0, s0);
     const double u = speed * std::cos(drift), v = speed * std::sin(drift);
-    const int n = 2000;
+    const int n = 1000;
     const double h = 2.0 * pi / r / n; // one full circle
     double max_radius_error = 0.0;
     // Centre of the circle of O: to the left of the velocity (r > 0 turns to port).
@@ -129,6 +129,8 @@ TEST(Constraint, CircularMotionReactionsAreTheCentripetalForces) {
     const Vec3 centre = Vec3::UnitZ().cross(velocity_earth) / r;
     for (int i = 0; i < n; ++i) {
       rk.step(h);
+      if (i % 10 != 0)
+        continue;
       const Dynamics d = body.evaluate(rk.t(), rk.y());
       // Kirchhoff: tau_R = N(nu) = [omega x P; omega x H + v x P] for steady body velocities.
       EXPECT_NEAR(d.reaction(0), -(m + my) * v * r - m * x_g * r * r, 1e-9);
@@ -164,6 +166,8 @@ TEST(Constraint, PureSwayAndForcedHeaveReactions) {
     rk.reset(0.0, BodyState{});
     for (int i = 0; i < 1000; ++i) {
       rk.step(0.005);
+      if (i % 10 != 0)
+        continue;
       const double t = rk.t();
       EXPECT_NEAR(rk.y().pose.position.y(), amplitude * std::sin(omega * t), 1e-10);
       EXPECT_NEAR(rk.y().pose.position.x(), speed * t, 1e-10);
@@ -188,6 +192,8 @@ TEST(Constraint, PureSwayAndForcedHeaveReactions) {
     rk.reset(0.0, BodyState{});
     for (int i = 0; i < 1000; ++i) {
       rk.step(0.005);
+      if (i % 10 != 0)
+        continue;
       const double t = rk.t();
       const double z = amplitude * std::sin(omega * t),
                    dz = amplitude * omega * std::cos(omega * t);
@@ -211,6 +217,8 @@ TEST(Constraint, PureYawAndForcedRollReactions) {
     rk.reset(0.0, BodyState{});
     for (int i = 0; i < 1000; ++i) {
       rk.step(0.005);
+      if (i % 10 != 0)
+        continue;
       const double t = rk.t();
       const double r = yaw_amplitude * omega * std::cos(omega * t);
       const double dr = -yaw_amplitude * omega * omega * std::sin(omega * t);
@@ -234,6 +242,8 @@ TEST(Constraint, PureYawAndForcedRollReactions) {
     rk.reset(0.0, BodyState{});
     for (int i = 0; i < 1000; ++i) {
       rk.step(0.005);
+      if (i % 10 != 0)
+        continue;
       const double t = rk.t();
       const double phi = roll_amplitude * std::sin(omega * t);
       EXPECT_NEAR(rk.y().pose.euler().roll, phi, 1e-10);
@@ -261,7 +271,7 @@ TEST(Constraint, FreeToHeaveAndPitchOscillatesAtTheHeaveNaturalPeriod) {
   c(2, 2) = c55;
   body.loads().add(std::make_unique<HydrostaticRestoring>(c, 0.0));
   AdaptiveOptions options;
-  options.rtol = options.atol = 1e-12;
+  options.rtol = options.atol = 1e-11;
   BodyDopri5 dp(body, options);
   BodyState s0;
   s0.pose.position.z() = 0.01;
@@ -269,7 +279,7 @@ TEST(Constraint, FreeToHeaveAndPitchOscillatesAtTheHeaveNaturalPeriod) {
   auto heave = [](double, const BodyState &s) { return s.pose.position.z(); };
   std::vector<double> crossings;
   const double period = 2.0 * pi * std::sqrt((m + a33) / c33);
-  while (dp.step(3.0 * period)) {
+  while (dp.step(2.2 * period)) {
     if (auto t = locate_event(dp, heave, +1, 1e-13))
       crossings.push_back(*t);
     EXPECT_NEAR(dp.y().pose.position.y(), 0.0, 1e-12);

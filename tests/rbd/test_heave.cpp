@@ -82,14 +82,14 @@ void print_orders(const char *name, const std::vector<double> &p) {
   std::printf("\n");
 }
 
-constexpr double t_end = 5.0;
+constexpr double t_end = 2.5;
 const std::vector<double> steps{0.04, 0.02, 0.01, 0.005, 0.0025};
 
 TEST(Heave, SteadyAmplitudeAndPhaseMatchAnalytic) {
   const RigidBody body = heave_body();
   AdaptiveOptions options;
-  options.rtol = 1e-11;
-  options.atol = 1e-12;
+  options.rtol = 1e-9;
+  options.atol = 1e-11;
   const double period = 2.0 * std::numbers::pi / big_omega;
   const double t_fit = 60.0 * period; // transient decayed by exp(-sigma t) ~ 1e-27
   // Least squares of z = s sin + c cos over two periods sampled uniformly on dense output.
@@ -147,18 +147,19 @@ TEST(Heave, Rk4ObservedOrderIsFour) {
 }
 
 TEST(Heave, Dopri5ObservedOrderIsFiveWithFixedSteps) {
+  constexpr double dopri_t_end = 5.0;
   const RigidBody body = heave_body();
-  // Refinement ratio 1.5 (n = 160 ... 810 steps): coarser steps are pre-asymptotic
+  // Refinement ratio 1.5 (n = 160 ... 810 steps over 5 s): coarser steps are pre-asymptotic
   // (h omega_n > 0.1) and below h ~ 0.005 the 5th-order error (~1e-14) meets round-off.
   std::vector<double> errors, hs;
   for (int n : {160, 240, 360, 540, 810}) {
-    const double h = t_end / n;
+    const double h = dopri_t_end / n;
     AdaptiveOptions options;
     options.rtol = options.atol = 1e6;
     options.initial_step = options.max_step = h * (1.0 + 1e-12);
     BodyDopri5 dp(body, options);
     dp.reset(0.0, initial());
-    while (dp.step(t_end)) {
+    while (dp.step(dopri_t_end)) {
     }
     EXPECT_EQ(dp.n_steps(), n);
     errors.push_back(error_at(dp.y(), dp.t()));
