@@ -1,11 +1,10 @@
-# Parallel tests: one GoogleTest executable with its own main (MPI_Init/Finalize), run serially
-# (discovered cases, label unit) and under mpiexec on 2 and 4 ranks (one ctest test each).
+# Parallel tests: a GoogleTest executable with an MPI-aware main, run serially (discovered cases,
+# label unit) and under mpiexec on 2 and 4 ranks (one ctest test each).
 find_package(MPI REQUIRED COMPONENTS CXX)
 file(GLOB par_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 add_executable(par_tests ${par_test_sources} mpi_main.cpp)
 vtank_target_flags(par_tests)
-target_link_libraries(par_tests PRIVATE vtank::mesh vtank::par GTest::gtest GTest::gmock)
-target_compile_definitions(par_tests PRIVATE VTANK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_link_libraries(par_tests PRIVATE vtank::par GTest::gtest GTest::gmock)
 gtest_discover_tests(par_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS unit)
 foreach(ranks 2 4)
   add_test(NAME par.mpi_${ranks}_ranks

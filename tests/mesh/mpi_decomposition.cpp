@@ -1,4 +1,4 @@
-// Communicator, METIS decomposition and halo exchange; each case runs on 1, 2 and 4 ranks.
+// METIS decomposition, local meshes and halo exchange; run on 1, 2 and 4 ranks (mpiexec).
 #include "vtank/core/error.hpp"
 #include "vtank/mesh/block_mesh.hpp"
 #include "vtank/mesh/foam_mesh.hpp"
@@ -15,29 +15,6 @@ namespace vtank {
 namespace {
 
 using mesh::PolyMesh;
-
-TEST(Communicator, ReductionsAndGathers) {
-  const auto comm = par::Communicator::world();
-  const int n = comm.size();
-  const int r = comm.rank();
-  EXPECT_EQ(comm.sum(static_cast<double>(r)), n * (n - 1) / 2.0);
-  EXPECT_EQ(comm.min(static_cast<double>(r + 5)), 5.0);
-  EXPECT_EQ(comm.max(static_cast<double>(r)), n - 1.0);
-  EXPECT_EQ(comm.sum(std::int64_t{1}), n);
-  std::vector<double> v{1.0 * r, 2.0};
-  comm.allreduce(std::span<double>(v), par::ReduceOp::sum);
-  EXPECT_EQ(v[1], 2.0 * n);
-  const std::vector<std::int64_t> mine(static_cast<std::size_t>(r + 1), r);
-  const auto all = comm.allgatherv(mine);
-  EXPECT_EQ(all.size(), static_cast<std::size_t>(n * (n + 1) / 2));
-  std::vector<std::int32_t> b{r == 0 ? 42 : -1};
-  comm.broadcast(std::span<std::int32_t>(b));
-  EXPECT_EQ(b[0], 42);
-  comm.barrier();
-  const auto serial = par::Communicator::serial();
-  EXPECT_EQ(serial.size(), 1);
-  EXPECT_EQ(serial.sum(3.0), 3.0);
-}
 
 double owned_volume(const PolyMesh &m) {
   double v = 0;
