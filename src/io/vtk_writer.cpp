@@ -210,6 +210,70 @@ std::string write_parallel_vtu(const mesh::PolyMesh &mesh, const par::Communicat
   return base + ".pvtu";
 }
 
+void write_patch_vtp(const mesh::PolyMesh &mesh, const std::string &path,
+                     const std::vector<std::string> &patches,
+                     const std::vector<FaceField> &fields) {
+  std::vector<Index> chosen;
+  if (patches.empty()) {
+    for (std::size_t p = 0; p < mesh.patches().size(); ++p) {
+      if (mesh.patches()[p].type != "processor") {
+        chosen.push_back(static_cast<Index>(p));
+      }
+    }
+  }
+  for (const auto &name : patches) {
+    const Index p = mesh.find_patch(name);
+    if (p < 0) {
+      throw InputError("no patch '" + name + "' to write (" + path + ")");
+    }
+    chosen.push_back(p);
+  }
+  std::vector<Index> local(static_cast<std::size_t>(mesh.n_points()), -1);
+  std::vector<double> points;
+  std::vector<std::int64_t> connectivity;
+  std::vector<std::int64_t> offsets;
+  std::vector<std::int32_t> patch_id;
+  for (Index p : chosen) {
+    const auto &patch = mesh.patches()[static_cast<std::size_t>(p)];
+    for (Index f = patch.start; f < patch.end(); ++f) {
+      for (Index v : mesh.face_points(f)) {
+        auto &l = local[static_cast<std::size_t>(v)];
+        if (l < 0) {
+          l = static_cast<Index>(points.size() / 3);
+          const Vec3 &x = mesh.point(v);
+          points.insert(points.end(), {x.x(), x.y(), x.z()});
+        }
+        connectivity.push_back(l);
+      }
+      offsets.push_back(static_cast<std::int64_t>(connectivity.size()));
+      patch_id.push_back(p);
+    }
+  }
+  const std::size_t n_faces = offsets.size();
+  std::ostringstream out;
+  out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"1.0\" "
+         "byte_order=\"LittleEndian\" header_type=\"UInt64\">\n  <PolyData>\n"
+      << "    <Piece NumberOfPoints=\"" << points.size() / 3 << "\" NumberOfPolys=\"" << n_faces
+      << "\">\n      <Points>\n";
+  array(out, "Float64", "Points", 3, points);
+  out << "      </Points>\n      <Polys>\n";
+  array(out, "Int64", "connectivity", 1, connectivity);
+  array(out, "Int64", "offsets", 1, offsets);
+  out << "      </Polys>\n      <CellData>\n";
+  for (const auto &field : fields) {
+    const auto n = n_faces * static_cast<std::size_t>(field.n_components);
+    if (field.values.size() != n) {
+      throw RunError("face field '" + field.name + "' has " + std::to_string(field.values.size()) +
+                     " values for " + std::to_string(n_faces) + " faces");
+    }
+    array(out, "Float64", field.name, field.n_components,
+          std::vector<double>(field.values.begin(), field.values.end()));
+  }
+  array(out, "Int32", "patch", 1, patch_id);
+  out << "      </CellData>\n    </Piece>\n  </PolyData>\n</VTKFile>\n";
+  write_file_atomically(path, out.str());
+}
+
 void PvdSeries::add(double t, const std::string &dataset) {
   entries_.emplace_back(t, dataset);
   std::ostringstream out;

@@ -30,6 +30,20 @@ void write_vtu(const mesh::PolyMesh &mesh, const std::string &path,
 std::string write_parallel_vtu(const mesh::PolyMesh &mesh, const par::Communicator &comm,
                                const std::string &base, const std::vector<CellField> &fields);
 
+/// A face field on the boundary faces of the written patches, in patch order then face order
+/// (`n_components` doubles per face).
+struct FaceField {
+  std::string name;
+  int n_components = 1;
+  std::span<const double> values;
+};
+
+/// Writes the faces of the named patches (all non-processor patches when `patches` is empty) as
+/// VTK PolyData polygons (.vtp) with the face fields and the cell data "patch" (index into
+/// mesh.patches()). Throws InputError for an unknown patch name.
+void write_patch_vtp(const mesh::PolyMesh &mesh, const std::string &path,
+                     const std::vector<std::string> &patches, const std::vector<FaceField> &fields);
+
 /// A ParaView time series (.pvd) rewritten atomically after each added time (rank 0 only).
 class PvdSeries {
 public:

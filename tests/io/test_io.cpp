@@ -129,6 +129,23 @@ TEST(Vtk, HexAndPolyhedralPiecesCarryGeometryAndFields) {
   fs::remove_all(dir);
 }
 
+TEST(Vtk, PatchSurfaceHasTheFacesAndAreaOfThePatch) {
+  const auto m = mesh::box_mesh(Vec3(0, 0, 0), Vec3(1, 2, 3), {2, 3, 4});
+  const auto file = fs::temp_directory_path() / "vtank_patch.vtp";
+  const std::vector<double> fx(12, 0.5); // xmin has 3 × 4 faces
+  write_patch_vtp(m, file.string(), {"xmin"}, {{"p", 1, fx}});
+  const std::string xml = slurp(file);
+  EXPECT_NE(xml.find("NumberOfPolys=\"12\""), std::string::npos);
+  const auto pts = data_array<double>(xml, "Points");
+  EXPECT_EQ(pts.size(), 3U * 20U); // 4 × 5 points on x = 0
+  for (std::size_t i = 0; i < pts.size(); i += 3) {
+    EXPECT_EQ(pts[i], 0.0);
+  }
+  EXPECT_EQ(data_array<double>(xml, "p"), fx);
+  EXPECT_THROW(write_patch_vtp(m, file.string(), {"nozzle"}, {}), InputError);
+  fs::remove(file);
+}
+
 TEST(CsvMonitor, RowsRoundTripExactly) {
   const auto file = fs::temp_directory_path() / "vtank_monitor.csv";
   {
