@@ -11,7 +11,7 @@ from .outputs import atomic_write_text
 
 G = 9.80665  # standard gravity [m/s^2]
 KNOT = 1852.0 / 3600.0  # [m/s]
-UNIT_SUFFIXES = (("_degps", "°/s"), ("_mps", "m/s"), ("_deg", "°"), ("_rps", "1/s"),
+UNIT_SUFFIXES = (("_kgpm3", "kg/m³"), ("_m2ps", "m²/s"), ("_degps", "°/s"), ("_mps", "m/s"), ("_deg", "°"), ("_rps", "1/s"),
                  ("_rpm", "rpm"), ("_kn", "kn"), ("_Nm", "N·m"), ("_N", "N"), ("_m2", "m²"),
                  ("_m3", "m³"), ("_kg", "kg"), ("_m", "m"), ("_L", "L"), ("_s", "s"))
 PLOT_CAPTIONS = {"trajectory": "Trajectory with ship outlines and metric construction",
@@ -39,7 +39,8 @@ KNOWN_NAMES = {
     "(forward of midship)", "C_b": "Block coefficient C_b", "D_P": "Propeller diameter D_P",
     "H_R": "Rudder span H_R", "A_R": "Rudder area A_R", "U0": "Approach speed U₀",
     "k_zz_over_L": "Yaw radius of gyration k_zz / L", "GM_T": "Metacentric height GM_T",
-    "mass": "Mass m", "rho": "Water density ρ",
+    "mass": "Mass m", "rho": "Water density ρ", "nu": "Kinematic viscosity ν",
+    "citation": "Source of the data",
 }
 
 
@@ -173,18 +174,85 @@ def _scalars(table, prefix=""):
     for key, value in (table or {}).items():
         if isinstance(value, dict):
             yield from _scalars(value, f"{prefix}{key}.")
+        elif isinstance(value, list) and value and all(isinstance(v, dict) for v in value):
+            for k, v in enumerate(value):
+                yield from _scalars(v, f"{prefix}{key}[{k}].")
+        elif isinstance(value, list) and value and \
+                all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in value):
+            yield f"{prefix}{key}", "[" + fmt(value) + "]"
         elif isinstance(value, (int, float, str, bool)):
             yield f"{prefix}{key}", value
 
 
+#: Units of the case file's top-level ship keys, which carry no unit suffix (see `vtank doc`).
+CASE_SHIP_UNITS = {"L": "m", "B": "m", "d": "m", "T": "m", "displacement": "m3", "x_G": "m",
+                   "rho": "kgpm3", "nu": "m2ps", "wetted_surface": "m2", "approach_speed": "mps",
+                   "GM": "m"}
+PARTICULARS_ORDER = ("name", "citation", "scale", "L", "B", "d", "T", "displacement", "x_G",
+                     "k_zz", "m_x", "m_y", "J_z", "wetted_surface", "U0", "rho", "nu")
+SHIP_NAME_ALIASES = {"approach_speed": "U0", "displacement_m3": "displacement"}
+
+
+def _scale_text(value):
+    if isinstance(value, (int, float)) and not isinstance(value, bool):
+        if value > 1.0 + 1e-9:
+            return f"model, 1:{value:.5g}"
+        if abs(value - 1.0) <= 1e-9:
+            return "full scale"
+    return fmt(value)
+
+
 def _ship_rows(case, ship):
+    """Main particulars: the scalars of metrics.json 'ship' and of the case's [ship] table,
+    each quantity once."""
     items = [(k, v) for k, v in ship.items() if isinstance(v, (int, float, str, bool))]
-    seen = {k for k, _ in items}
     case_ship = (case or {}).get("ship")
     if isinstance(case_ship, dict):
-        items += [(k, v) for k, v in _scalars(case_ship)
-                  if k not in seen and k.split(".")[-1] != "format_version"]
-    return grouped_rows(items)
+        for k, v in case_ship.items():
+            if isinstance(v, (int, float, str, bool)) and k != "format_version":
+                unit = CASE_SHIP_UNITS.get(k)
+                items.append((f"{k}_{unit}" if unit and isinstance(v, (int, float)) else k, v))
+    rows, seen = [], set()
+    rank = {k: i for i, k in enumerate(PARTICULARS_ORDER)}
+    triples = []
+    for key, value in items:
+        base, unit = split_unit(key)
+        triples.append((SHIP_NAME_ALIASES.get(base, base), unit, value))
+    triples.sort(key=lambda b: rank.get(b[0], len(rank)))  # stable: first source wins ties
+    for base, unit, value in triples:
+        if base in seen:
+            continue
+        seen.add(base)
+        if base == "scale":
+            rows.append((pretty(base), _scale_text(value)))
+        elif base in ("m_x", "m_y", "J_z"):
+            rows.append((f"Added {'mass' if base != 'J_z' else 'moment of inertia'} {base}′ "
+                         "(non-dimensional)", fmt(value)))
+        elif base in ("k_zz", "k_xx"):
+            rows.append((f"Radius of gyration {base} / L", fmt(value)))
+        else:
+            rows.append((pretty(base), with_unit(value, unit)))
+    return rows
+
+
+def _model_rows(case):
+    """One row per model block of the case's ship (hull, propellers, rudders, steering, engine,
+    ...): its type and coefficients as the case file gives them."""
+    case_ship = (case or {}).get("ship")
+    if not isinstance(case_ship, dict):
+        return []
+    rows = []
+    for key, value in case_ship.items():
+        blocks = [value] if isinstance(value, dict) else \
+            value if isinstance(value, list) and value and all(isinstance(b, dict) for b in value) \
+            else []
+        for k, block in enumerate(blocks):
+            label = pretty(key) + (f" {k + 1}" if len(blocks) > 1 else "")
+            if "type" in block:
+                label += f" ({block['type']})"
+            parts = [f"{name} = {fmt(v)}" for name, v in _scalars(block) if name != "type"]
+            rows.append((label, "; ".join(parts)))
+    return rows
 
 
 def _approach_rows(maneuvers, case):
@@ -224,6 +292,12 @@ def build(output_dir, maneuvers, case, plots):
              "in ship lengths L (Lpp).")
     doc.heading(2, "Ship particulars")
     doc.table(("Quantity", "Value"), _ship_rows(case, first.ship))
+    model = _model_rows(case)
+    if model:
+        doc.heading(2, "Force model")
+        doc.para("Coefficients as given in the resolved case (`resolved_case.toml`; units and "
+                 "definitions: `vtank doc`).")
+        doc.table(("Model", "Data"), model)
     doc.heading(2, "Approach condition")
     doc.table(("Quantity", "Value"), _approach_rows(maneuvers, case))
     doc.heading(2, "IMO MSC.137(76) assessment")
