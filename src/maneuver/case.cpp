@@ -132,10 +132,16 @@ toml::table resolve_case(const config::Table &root) {
   const config::Table table = ship_table(root, c.ship_file, holder);
   toml::table ship;
   ship_schema().parse(table, &ship);
-  // Self-contained: the ship is written inline, so the resolved case runs as it stands.
-  resolved.erase("ship_file");
-  resolved.insert_or_assign("ship", std::move(ship));
-  return resolved;
+  // Self-contained: the ship is written inline (ship_file dropped), so the resolved case runs
+  // as it stands. (Copied rather than erased: toml::table::erase misbehaved in Debug builds.)
+  toml::table out;
+  for (auto &&[key, value] : resolved) {
+    if (key.str() != "ship_file") {
+      out.insert(key, value);
+    }
+  }
+  out.insert_or_assign("ship", std::move(ship));
+  return out;
 }
 
 CaseResult run_case(const Case &c, const std::filesystem::path &output_dir) {
