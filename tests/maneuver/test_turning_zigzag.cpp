@@ -163,3 +163,24 @@ TEST(Zigzag, ImoLimitsUseFullScaleLengthOverSpeed) {
 
 } // namespace
 } // namespace vtank::maneuver
+
+namespace vtank::maneuver {
+namespace {
+
+TEST(SteeringGear, DeadTimeShiftsTheWholeManeuverInTimeAndAlongTheCourse) {
+  // From a steady straight approach a dead time d only delays the maneuver: every event is d
+  // later and U0·d further along the original course.
+  Ship ship = testing::kvlcc2_l7();
+  const auto base = TurningCircle(turning("port", 360.0)).run(ship, {});
+  ship.steering.delay = 1.5;
+  const auto late = TurningCircle(turning("port", 360.0)).run(ship, {});
+  ASSERT_EQ(base.events.size(), late.events.size());
+  for (std::size_t i = 1; i < base.events.size(); ++i) {
+    EXPECT_NEAR(late.events[i].t, base.events[i].t + 1.5, 1e-7) << base.events[i].name;
+    EXPECT_NEAR(late.events[i].y[ix], base.events[i].y[ix] + 1.179 * 1.5, 1e-6);
+    EXPECT_NEAR(late.events[i].y[iy], base.events[i].y[iy], 1e-6);
+  }
+}
+
+} // namespace
+} // namespace vtank::maneuver
