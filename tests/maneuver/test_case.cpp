@@ -11,6 +11,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <unistd.h>
+
 namespace vtank::maneuver {
 namespace {
 
@@ -40,7 +42,8 @@ TEST(Case, ShipFileMatchesThePublishedParameterSet) {
 }
 
 TEST(Case, RunWritesContractOutputs) {
-  const fs::path out = fs::temp_directory_path() / "vtank_maneuver_case_test";
+  const fs::path out =
+      fs::temp_directory_path() / ("vtank_maneuver_case_test_" + std::to_string(::getpid()));
   fs::remove_all(out);
   const Case c = load(source_dir / "examples/01_kvlcc2_turning/case.toml");
   const CaseResult r = run_case(c, out);
