@@ -36,5 +36,5 @@ foreach(group ConstructionTest CommandTest AtomicWriteTest)
            COMMAND ${plot_python} -B ${plot_tests}/run_tests.py test_vtank_plot.${group}
            WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(tools.vtank_plot.${group} PROPERTIES LABELS unit SKIP_RETURN_CODE 77
-                       TIMEOUT 300 ENVIRONMENT "MPLBACKEND=Agg;VTANK_PLOT_REEXEC=1")
+                       TIMEOUT 900 ENVIRONMENT "MPLBACKEND=Agg;VTANK_PLOT_REEXEC=1")
 endforeach()

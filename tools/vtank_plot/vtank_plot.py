@@ -37,11 +37,30 @@ def _import_or_reexec():
     return False
 
 
+def _plot_one(folder):
+    from vtankplot import outputs, plots
+    return plots.plot_maneuver(outputs.Maneuver(folder))
+
+
+def _plot_all(plots, maneuvers, jobs):
+    """Plot base names per maneuver; maneuvers are drawn in ``jobs`` worker processes."""
+    if jobs <= 1 or len(maneuvers) < 2:
+        return [plots.plot_maneuver(m) for m in maneuvers]
+    import concurrent.futures
+    import multiprocessing
+    ctx = multiprocessing.get_context("fork")
+    with concurrent.futures.ProcessPoolExecutor(max_workers=min(jobs, len(maneuvers)),
+                                                mp_context=ctx) as pool:
+        return list(pool.map(_plot_one, [m.folder for m in maneuvers]))
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(prog="vtank_plot", description=__doc__.split("\n\n")[0])
     parser.add_argument("output_dir", help="vtank run output folder (contains <maneuver>/ folders)")
     parser.add_argument("--no-report", action="store_true", help="plots only, no report")
     parser.add_argument("--quiet", action="store_true", help="print nothing on success")
+    parser.add_argument("-j", "--jobs", type=int, default=min(4, os.cpu_count() or 1),
+                        help="worker processes for the plots (default: cores, at most 4)")
     args = parser.parse_args(argv)
     if not _import_or_reexec():
         return 3
@@ -53,11 +72,11 @@ def main(argv=None):
         maneuvers = [outputs.Maneuver(f) for f in folders]
         case = outputs.read_case(os.path.join(args.output_dir, "resolved_case.toml"))
         written = {}
-        for m in maneuvers:
-            written[m.name] = plots.plot_maneuver(m)
+        for m, bases in zip(maneuvers, _plot_all(plots, maneuvers, args.jobs)):
+            written[m.name] = bases
             if not args.quiet:
                 print(f"vtank_plot: {m.name} ({m.kind}): "
-                      + ", ".join(f"{p}.png/.svg" for p in written[m.name]))
+                      + ", ".join(f"{p}.png/.svg" for p in bases))
         if not args.no_report:
             report.build(args.output_dir, maneuvers, case, written)
             if not args.quiet:

@@ -201,6 +201,8 @@ class CommandTest(unittest.TestCase):
 
     def test_table_only_maneuver(self):
         """A reverse spiral has its steady-state table and no samples: spiral plot only."""
+        for other in ("turning_35_starboard", "zigzag_10_10_starboard"):  # keep the test short
+            shutil.rmtree(os.path.join(self.run_dir, other))
         folder = os.path.join(self.run_dir, "spiral")
         with open(os.path.join(folder, "timeseries.csv")) as f:
             header = f.readline()
