@@ -38,3 +38,13 @@ foreach(group ConstructionTest CommandTest AtomicWriteTest)
   set_tests_properties(tools.vtank_plot.${group} PROPERTIES LABELS unit SKIP_RETURN_CODE 77
                        TIMEOUT 900 ENVIRONMENT "MPLBACKEND=Agg;VTANK_PLOT_REEXEC=1")
 endforeach()
+
+# End-to-end on real outputs of the bundled examples (constructions against vtank's metrics).
+if(TARGET vtank)
+  add_test(NAME tools.vtank_plot.WithVtank
+           COMMAND ${plot_python} -B ${plot_tests}/run_tests.py test_with_vtank.WithVtankTest
+           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(tools.vtank_plot.WithVtank PROPERTIES LABELS unit SKIP_RETURN_CODE 77
+                       TIMEOUT 900
+                       ENVIRONMENT "MPLBACKEND=Agg;VTANK_PLOT_REEXEC=1;VTANK_EXE=$<TARGET_FILE:vtank>")
+endif()

@@ -145,7 +145,7 @@ class Maneuver:
         """Normalised maneuver kind: 'turning', 'zigzag', 'spiral', or the raw kind string."""
         raw = str(self.maneuver.get("kind", "") or self.maneuver.get("type", "")).lower()
         probe = raw or self.name.lower()
-        for key in ("zigzag", "spiral", "turning", "pull_out", "stopping", "initial_turning"):
+        for key in ("zigzag", "spiral", "initial_turning", "turning", "pull_out", "stopping"):
             if key.replace("_", "") in probe.replace("_", "").replace("-", ""):
                 return key
         if "turn" in probe:
