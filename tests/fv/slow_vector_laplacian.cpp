@@ -1,5 +1,6 @@
-// Vector fields through the same operators: −∇²U = f per component on a distorted mesh with
-// fixed values (order ≥ 1.9), and a symmetry plane keeping the tangential solution.
+// Label `slow` (9 s under ASan). Vector fields through the same operators: −∇²U = f per component
+// on a distorted mesh with fixed values (order ≥ 1.9), and a symmetry plane keeping the tangential
+// solution.
 #include "mms.hpp"
 
 #include <gtest/gtest.h>
