@@ -134,6 +134,26 @@ def run_peer(args, P, n_rps, U0, final_heading_deg, reps, rtol, atol, instant_ru
     return times, out
 
 
+def turn_to_override(args, degrees):
+    """`--set` that makes the case's first starboard turning circle run to ``degrees``: the key
+    name is taken from the resolved case (`vtank check CASE --print`)."""
+    import tomllib
+    p = subprocess.run([args.vtank, "check", args.case, "--print"], capture_output=True,
+                       text=True)
+    if p.returncode != 0:
+        raise RuntimeError(f"vtank check {args.case} failed: {p.stderr.strip()[-500:]}")
+    text = p.stdout[p.stdout.find("format_version"):] if "format_version" in p.stdout \
+        else p.stdout
+    maneuvers = tomllib.loads(text).get("maneuvers", [])
+    for k, m in enumerate(maneuvers):
+        if m.get("type") == "turning_circle" and m.get("side", "starboard") == "starboard":
+            key = next((name for name in m if name.startswith("heading_change")), None)
+            if key is None:
+                raise RuntimeError("turning circle without a heading_change key")
+            return f"maneuvers[{k}].{key}={degrees:g}"
+    raise RuntimeError(f"{args.case}: no starboard turning circle")
+
+
 def vtank_command(args, out_dir):
     return [args.vtank, "run", args.case, "-o", out_dir, "--plots", "off"] + \
         [a for s in args.set for a in ("--set", s)]
@@ -247,6 +267,9 @@ def main(argv=None):
     ap.add_argument("--case", default=os.path.join(ROOT, "examples", "01_kvlcc2_turning",
                                                    "case.toml"))
     ap.add_argument("--set", action="append", default=[], help="--set passed on to vtank run")
+    ap.add_argument("--turn-to", type=float, default=720.0,
+                    help="heading change of vtank's starboard turning circle [deg] (default 720; "
+                         "0 keeps the case's)")
     ap.add_argument("--vtank-bench", help="optional Google-benchmark binary of bench/maneuver")
     ap.add_argument("--params", default=default_params())
     ap.add_argument("--reps", type=int, default=7)
@@ -280,6 +303,8 @@ def main(argv=None):
     vt = None
     if not args.peer_only:
         try:
+            if args.turn_to > 0:
+                args.set.append(turn_to_override(args, args.turn_to))
             vt_times, vt_doc, vt_ts, vt_name = run_vtank(args, args.reps)
             vt = {"times": vt_times, "doc": vt_doc, "ts": vt_ts, "name": vt_name}
         except (OSError, RuntimeError) as e:
