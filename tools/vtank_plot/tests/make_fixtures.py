@@ -65,7 +65,8 @@ def turning(folder):
     y = np.where(on, R * (1.0 - np.cos(psi)), 0.0)
     cmd = np.where(on, 35.0, 0.0)
     write_csv(os.path.join(folder, "timeseries.csv"),
-              {"t_s": t, "x_m": x, "y_m": y, "psi_deg": psi / DEG, "r_degps": np.where(on, r, 0) / DEG,
+              {"t_s": t, "x_m": x, "y_m": y, "psi_deg": psi / DEG,
+               "r_degps": np.where(on, r, 0) / DEG,
                "delta_deg": cmd, "delta_cmd_deg": cmd})
     write_json(os.path.join(folder, "metrics.json"), {
         "maneuver": {"kind": "turning_circle", "rudder_deg": 35.0, "side": "starboard"},

@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
-"""ctest entry point: runs the vtank_plot unit tests (all, or the named ones); exits 77 (ctest SKIP_RETURN_CODE) when
-Debian's python3-matplotlib or python3-numpy is missing, so the test shows as skipped."""
+"""ctest entry point: runs the vtank_plot unit tests (all, or the named ones); exits 77 (ctest
+SKIP_RETURN_CODE) when Debian's python3-matplotlib or python3-numpy is missing, so the test shows
+as skipped."""
 
 import os
 import sys

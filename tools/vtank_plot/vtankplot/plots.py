@@ -193,7 +193,8 @@ def _mark_turning(ax, m, L):
                    f"({c['tactical_diameter_m']:.4g} m)", offset=(0, -10))
     if "steady_circle" in c:
         xc, yc, radius = c["steady_circle"]
-        ax.add_patch(Circle((yc, xc), radius, fill=False, ls=(0, (2, 2)), ec="#2e8b57", lw=1.1, zorder=4,
+        ax.add_patch(Circle((yc, xc), radius, fill=False, ls=(0, (2, 2)), ec="#2e8b57", lw=1.1,
+                            zorder=4,
                             label=f"steady circle, D = {2 * radius / L:.2f} L"))
         ax.plot(yc, xc, "+", color="#2e8b57", ms=7)
 

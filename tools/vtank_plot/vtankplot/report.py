@@ -11,7 +11,8 @@ from .outputs import atomic_write_text
 
 G = 9.80665  # standard gravity [m/s^2]
 KNOT = 1852.0 / 3600.0  # [m/s]
-UNIT_SUFFIXES = (("_kgpm3", "kg/m³"), ("_m2ps", "m²/s"), ("_degps", "°/s"), ("_mps", "m/s"), ("_deg", "°"), ("_rps", "1/s"),
+UNIT_SUFFIXES = (("_kgpm3", "kg/m³"), ("_m2ps", "m²/s"), ("_degps", "°/s"), ("_mps", "m/s"),
+                 ("_deg", "°"), ("_rps", "1/s"),
                  ("_rpm", "rpm"), ("_kn", "kn"), ("_Nm", "N·m"), ("_N", "N"), ("_m2", "m²"),
                  ("_m3", "m³"), ("_kg", "kg"), ("_m", "m"), ("_L", "L"), ("_s", "s"))
 PLOT_CAPTIONS = {"trajectory": "Trajectory with ship outlines and metric construction",
@@ -115,7 +116,8 @@ class Document:
             elif b[0] == "p":
                 out.append(b[1])
             elif b[0] == "table":
-                cells = lambda r: "| " + " | ".join(str(c).replace("|", "\\|") for c in r) + " |"  # noqa
+                def cells(r):
+                    return "| " + " | ".join(str(c).replace("|", "\\|") for c in r) + " |"
                 out.append("\n".join([cells(b[1]), "|" + "---|" * len(b[1])]
                                      + [cells(r) for r in b[2]]))
             elif b[0] == "img":
@@ -286,7 +288,8 @@ def build(output_dir, maneuvers, case, plots):
     doc = Document()
     title = f"Maneuvering prediction — {first.title_ship}"
     doc.heading(1, title)
-    doc.para(f"System-based (MMG-type) simulation by vtank; run folder `{os.path.basename(os.path.abspath(output_dir))}`, "
+    run_name = os.path.basename(os.path.abspath(output_dir))
+    doc.para(f"System-based (MMG-type) simulation by vtank; run folder `{run_name}`, "
              f"{len(maneuvers)} maneuver(s). Earth frame: x north along the original course, y "
              "east (starboard), heading clockwise; positions of the midship point. Lengths also "
              "in ship lengths L (Lpp).")
