@@ -10,7 +10,7 @@
 /// [[maneuvers]]
 /// type = "turning_circle"
 /// name = "turning_35_starboard"
-/// rudder_angle = 35
+/// rudder_angle_deg = 35
 /// side = "starboard"
 /// ```
 #include "vtank/core/config/schema.hpp"

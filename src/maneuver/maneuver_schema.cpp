@@ -33,7 +33,7 @@ S base(const std::string &type, const std::string &doc) {
   s.number("approach_speed", &ManeuverInput::approach_speed)
       .unit("m/s")
       .doc("approach speed U0; default the ship's approach_speed");
-  s.number("helm_rate", &ManeuverInput::helm_rate)
+  s.number("helm_rate_deg_s", &ManeuverInput::helm_rate)
       .unit("deg/s")
       .doc("rudder rate; default the ship's steering gear rate");
   s.number("rpm", &ManeuverInput::rpm)
@@ -54,13 +54,13 @@ void side(S &s) {
 void register_builtin_maneuvers(Registry<Maneuver> &registry) {
   {
     S s = base("turning_circle", "Turning circle (ITTC 7.5-04-02-01, IMO MSC.137(76) 5.3.1)");
-    s.number("rudder_angle", &ManeuverInput::rudder_angle)
+    s.number("rudder_angle_deg", &ManeuverInput::rudder_angle)
         .unit("deg")
         .range(0, 90)
         .defaults(35.0)
         .doc("rudder angle");
     side(s);
-    s.number("heading_change", &ManeuverInput::heading_change)
+    s.number("heading_change_deg", &ManeuverInput::heading_change)
         .unit("deg")
         .at_least(90)
         .defaults(540.0)
@@ -72,12 +72,12 @@ void register_builtin_maneuvers(Registry<Maneuver> &registry) {
   }
   {
     S s = base("zigzag", "Zigzag a/b (IMO MSC.137(76) 5.3.3)");
-    s.number("rudder_angle", &ManeuverInput::rudder_angle)
+    s.number("rudder_angle_deg", &ManeuverInput::rudder_angle)
         .unit("deg")
         .range(0, 90)
         .defaults(10.0)
         .doc("rudder angle a");
-    s.number("heading_angle", &ManeuverInput::heading_angle)
+    s.number("heading_angle_deg", &ManeuverInput::heading_angle)
         .unit("deg")
         .doc("heading change b at which the rudder is reversed; default a");
     side(s);
@@ -92,7 +92,7 @@ void register_builtin_maneuvers(Registry<Maneuver> &registry) {
   }
   {
     S s = base("spiral", "Direct (Dieudonne) spiral: rudder angles held until steady");
-    s.numbers("rudder_angles", &ManeuverInput::rudder_angles)
+    s.numbers("rudder_angles_deg", &ManeuverInput::rudder_angles)
         .unit("deg")
         .defaults(std::vector<double>{20,  15,  10, 5,  2,  1, 0, -1, -2, -5, -10, -15, -20,
                                       -15, -10, -5, -2, -1, 0, 1, 2,  5,  10, 15,  20})
@@ -118,7 +118,7 @@ void register_builtin_maneuvers(Registry<Maneuver> &registry) {
   }
   {
     S s = base("pull_out", "Pull-out test: rudder to midships from a steady turn");
-    s.number("rudder_angle", &ManeuverInput::rudder_angle)
+    s.number("rudder_angle_deg", &ManeuverInput::rudder_angle)
         .unit("deg")
         .range(0, 90)
         .defaults(20.0)
@@ -141,12 +141,12 @@ void register_builtin_maneuvers(Registry<Maneuver> &registry) {
   }
   {
     S s = base("initial_turning", "Initial turning test (IMO MSC.137(76) 5.3.2)");
-    s.number("rudder_angle", &ManeuverInput::rudder_angle)
+    s.number("rudder_angle_deg", &ManeuverInput::rudder_angle)
         .unit("deg")
         .range(0, 90)
         .defaults(10.0)
         .doc("rudder angle");
-    s.number("heading_change", &ManeuverInput::heading_change)
+    s.number("heading_change_deg", &ManeuverInput::heading_change)
         .unit("deg")
         .positive()
         .defaults(10.0)
@@ -175,7 +175,7 @@ void register_builtin_maneuvers(Registry<Maneuver> &registry) {
         .unit("s")
         .defaults(std::vector<double>{})
         .doc("times of the rudder orders");
-    s.numbers("rudder_angles", &ManeuverInput::rudder_angles)
+    s.numbers("rudder_angles_deg", &ManeuverInput::rudder_angles)
         .unit("deg")
         .defaults(std::vector<double>{})
         .doc("ordered rudder angles");

@@ -148,7 +148,7 @@ void register_builtin_open_water_models(Registry<OpenWaterModel> &registry) {
                                      "K_T(J) table, optional four-quadrant C_T*(beta) table");
   table.numbers("J", &TableKtInput::J).doc("advance ratios, strictly increasing");
   table.numbers("KT", &TableKtInput::KT).doc("thrust coefficients at J");
-  table.numbers("beta", &TableKtInput::beta)
+  table.numbers("beta_deg", &TableKtInput::beta)
       .unit("deg")
       .defaults(std::vector<double>{})
       .doc("hydrodynamic pitch angles atan2(V_A, 0.7 pi n D), ascending over -180..180");

@@ -6,7 +6,7 @@
 /// [[maneuvers]]
 /// type = "pull_out"
 /// name = "pull_out_starboard"
-/// rudder_angle = 20        # deg
+/// rudder_angle_deg = 20        # deg
 /// side = "starboard"
 /// ```
 #include "vtank/maneuver/maneuver.hpp"

@@ -8,7 +8,7 @@
 /// name = "custom"
 /// duration = 120           # s
 /// rudder_times = [0, 30, 60]
-/// rudder_angles = [10, -10, 0]   # deg
+/// rudder_angles_deg = [10, -10, 0]   # deg
 /// rpm_times = []
 /// rpm_values = []          # rpm
 /// ```

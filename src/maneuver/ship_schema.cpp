@@ -45,12 +45,12 @@ config::Schema<Def::PropellerInput> propeller_schema() {
 
 config::Schema<SteeringGear> steering_schema() {
   config::Schema<SteeringGear> s("steering", "Steering gear");
-  s.number("max_angle", &SteeringGear::max_angle)
+  s.number("max_angle_deg", &SteeringGear::max_angle)
       .unit("deg")
       .range(0, 90)
       .defaults(35.0)
       .doc("largest rudder angle");
-  s.number("rate", &SteeringGear::rate).unit("deg/s").positive().doc("helm rate");
+  s.number("rate_deg_s", &SteeringGear::rate).unit("deg/s").positive().doc("helm rate");
   s.number("delay", &SteeringGear::delay).unit("s").non_negative().defaults(0.0).doc("dead time");
   return s;
 }

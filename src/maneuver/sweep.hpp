@@ -44,7 +44,7 @@ SweepTable run_sweep(const std::vector<SweepVariant> &variants, const Simulation
                      unsigned threads = 0);
 
 /// One axis of a grid sweep: a key path of the case file (as for `--set`, e.g.
-/// "maneuvers[0].rudder_angle") and its values in TOML syntax.
+/// "maneuvers[0].rudder_angle_deg") and its values in TOML syntax.
 struct SweepAxis {
   std::string key;
   std::vector<std::string> values;

@@ -5,9 +5,9 @@
 /// [[maneuvers]]
 /// type = "turning_circle"
 /// name = "turning_35_starboard"
-/// rudder_angle = 35        # deg
+/// rudder_angle_deg = 35        # deg
 /// side = "starboard"
-/// heading_change = 540     # deg, run until this heading change
+/// heading_change_deg = 540     # deg, run until this heading change
 /// ```
 #include "vtank/maneuver/maneuver.hpp"
 

@@ -6,8 +6,8 @@
 /// [[maneuvers]]
 /// type = "zigzag"
 /// name = "zigzag_10_10_starboard"
-/// rudder_angle = 10        # deg, a
-/// heading_angle = 10       # deg, b (default: a)
+/// rudder_angle_deg = 10        # deg, a
+/// heading_angle_deg = 10       # deg, b (default: a)
 /// side = "starboard"       # first rudder
 /// executes = 5             # rudder orders including the first
 /// ```

@@ -40,7 +40,7 @@ namespace vtank::maneuver {
 namespace {
 
 TEST(Sweep, GridOfCaseOverrides) {
-  const auto grid = sweep_grid({{"maneuvers[0].rudder_angle", {"10", "20", "35"}},
+  const auto grid = sweep_grid({{"maneuvers[0].rudder_angle_deg", {"10", "20", "35"}},
                                 {"ship.approach_speed", {"1.0", "1.179"}}});
   ASSERT_EQ(grid.size(), 6u);
   EXPECT_EQ(grid[1][1], "ship.approach_speed=1.179");
@@ -48,9 +48,9 @@ TEST(Sweep, GridOfCaseOverrides) {
                                                 "/examples/01_kvlcc2_turning/case.toml");
   // ship.* overrides need an inline ship: the example uses ship_file, so sweep the maneuver only.
   const auto table =
-      run_case_sweep(doc, sweep_grid({{"maneuvers[0].rudder_angle", {"10", "35"}}}), 2);
+      run_case_sweep(doc, sweep_grid({{"maneuvers[0].rudder_angle_deg", {"10", "35"}}}), 2);
   ASSERT_EQ(table.rows.size(), 4u); // 2 variants x 2 maneuvers
-  EXPECT_EQ(table.labels[0], "maneuvers[0].rudder_angle=10:turning_35_starboard");
+  EXPECT_EQ(table.labels[0], "maneuvers[0].rudder_angle_deg=10:turning_35_starboard");
   EXPECT_EQ(table.errors[0], "");
   // The starboard turn with 10 deg has a larger tactical diameter than with 35 deg.
   std::size_t col = 0;
