@@ -279,8 +279,9 @@ std::string format_quality_report(const QualityReport &r) {
     << "  skewness:          max " << r.max_skewness << " (face " << r.max_skewness_face << ")\n"
     << "  aspect ratio:      max " << r.max_aspect_ratio << " (cell " << r.max_aspect_ratio_cell
     << ")\n"
-    << "  face warp:         max " << r.max_face_warp_deg << " deg (face " << r.max_face_warp_face
-    << ")\n"
+    << "  face warp:         max " << r.max_face_warp_deg << " deg"
+    << (r.max_face_warp_face >= 0 ? " (face " + std::to_string(r.max_face_warp_face) + ")" : "")
+    << "\n"
     << "  cell openness:     max " << r.max_cell_openness << "\n";
   for (const auto &w : r.warnings) {
     s << "warning: " << w << "\n";

@@ -4,8 +4,19 @@
 
 #include <gtest/gtest.h>
 
+#include <optional>
+#include <string>
+
 int main(int argc, char **argv) {
-  vtank::par::MpiSession mpi(&argc, &argv);
+  // Listing the tests (ctest discovery) needs no MPI, and must not trip leak checkers on it.
+  bool listing = false;
+  for (int i = 1; i < argc; ++i) {
+    listing = listing || std::string(argv[i]) == "--gtest_list_tests";
+  }
+  std::optional<vtank::par::MpiSession> mpi;
+  if (!listing) {
+    mpi.emplace(&argc, &argv);
+  }
   ::testing::InitGoogleTest(&argc, argv);
   const auto comm = vtank::par::Communicator::world();
   if (comm.rank() != 0) {
