@@ -37,7 +37,10 @@ void BM_BodyRk4Step(benchmark::State &state) {
   const RigidBody body = analytic_body();
   BodyRk4 rk(body);
   rk.reset(0.0, moving());
+  long n = 0;
   for (auto _ : state) {
+    if (++n % 10000 == 0) // restart: damping must not drive the state into denormals
+      rk.reset(0.0, moving());
     rk.step(1e-3);
     benchmark::DoNotOptimize(rk.y());
   }
@@ -67,6 +70,10 @@ void BM_BodyDopri5Step(benchmark::State &state) {
   dp.reset(0.0, moving());
   double t_end = 0.0;
   for (auto _ : state) {
+    if (t_end >= 200.0) {
+      t_end = 0.0;
+      dp.reset(0.0, moving());
+    }
     t_end += 1.0;
     while (dp.step(t_end)) {
     }
@@ -81,7 +88,10 @@ void BM_PredictorCorrectorStep(benchmark::State &state) {
   const RigidBody body = analytic_body();
   PredictorCorrector pc(body);
   pc.reset(0.0, moving());
+  long n = 0;
   for (auto _ : state) {
+    if (++n % 10000 == 0)
+      pc.reset(0.0, moving());
     pc.predict(1e-3);
     pc.correct();
     pc.correct();
@@ -93,8 +103,10 @@ BENCHMARK(BM_PredictorCorrectorStep);
 
 void BM_OdeRk4Fixed12(benchmark::State &state) {
   using S = Eigen::Matrix<double, 12, 1>;
-  Eigen::Matrix<double, 12, 12> a = Eigen::Matrix<double, 12, 12>::Identity() * -0.1;
+  // Six undamped oscillators (a decaying state would end in denormals and time those).
+  Eigen::Matrix<double, 12, 12> a = Eigen::Matrix<double, 12, 12>::Zero();
   a.topRightCorner<6, 6>() = Eigen::Matrix<double, 6, 6>::Identity();
+  a.bottomLeftCorner<6, 6>() = -Eigen::Matrix<double, 6, 6>::Identity();
   auto rk = make_runge_kutta4<S>([&a](double, const S &y, S &dydt) { dydt.noalias() = a * y; });
   rk.reset(0.0, S::Ones());
   for (auto _ : state) {

@@ -29,10 +29,10 @@ inline Mat3 rodrigues(const Vec3 &unit_axis, double angle) {
 /// Exp(theta) = (cos(|theta|/2), sin(|theta|/2) theta/|theta|). Exact; series near zero.
 inline Quat exp_map(const Vec3 &theta) {
   const double angle2 = theta.squaredNorm();
-  double w, k; // k = sin(angle/2) / angle
-  if (angle2 < 1e-8) {
-    w = 1.0 - angle2 / 8.0 + angle2 * angle2 / 384.0;
-    k = 0.5 - angle2 / 48.0 + angle2 * angle2 / 3840.0;
+  double w, k;         // k = sin(angle/2) / angle
+  if (angle2 < 1e-4) { // |theta| < 0.01: series to a^6, truncation < 1e-22
+    w = 1.0 - angle2 * (1.0 / 8.0 - angle2 * (1.0 / 384.0 - angle2 / 46080.0));
+    k = 0.5 - angle2 * (1.0 / 48.0 - angle2 * (1.0 / 3840.0 - angle2 / 645120.0));
   } else {
     const double angle = std::sqrt(angle2);
     w = std::cos(0.5 * angle);

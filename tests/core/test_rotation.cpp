@@ -28,7 +28,7 @@ TEST(Rotation, RodriguesIsOrthonormalAndMatchesAngleAxis) {
 }
 
 TEST(Rotation, ExpAndLogAreInverseIncludingTinyAngles) {
-  for (double scale : {0.0, 1e-12, 1e-5, 1e-3, 0.5, 2.0, 3.1}) {
+  for (double scale : {0.0, 1e-12, 1e-5, 1e-3, 0.009, 0.011, 0.5, 2.0, 3.1}) {
     const Vec3 theta = scale * Vec3(0.2, -0.9, 0.4).normalized();
     const Quat q = exp_map(theta);
     EXPECT_NEAR(q.norm(), 1.0, 1e-15);
@@ -37,10 +37,12 @@ TEST(Rotation, ExpAndLogAreInverseIncludingTinyAngles) {
     EXPECT_LT((q.toRotationMatrix() - expected).norm(), 1e-15);
     EXPECT_LT((log_map(q) - theta).norm(), 1e-14 * std::max(1.0, scale));
   }
-  // The series branch of exp_map joins the closed form smoothly.
-  const Vec3 edge = Vec3(1.0, 1.0, 1.0).normalized() * 1e-4;
-  const Quat a = exp_map(edge * (1.0 - 1e-9)), b = exp_map(edge * (1.0 + 1e-9));
-  EXPECT_LT((a.coeffs() - b.coeffs()).norm(), 1e-12);
+  // Both sides of the series branch of exp_map (|theta| < 0.01) agree with the exact rotation.
+  const Vec3 axis = Vec3(1.0, 1.0, 1.0).normalized();
+  for (double angle : {1e-2 * (1.0 - 1e-9), 1e-2 * (1.0 + 1e-9), 5e-3}) {
+    const Quat exact(Eigen::AngleAxisd(angle, axis));
+    EXPECT_LT((exp_map(angle * axis).coeffs() - exact.coeffs()).norm(), 3e-16);
+  }
 }
 
 TEST(Rotation, RightJacobianMapsRotationVectorRatesToBodyAngularVelocity) {

@@ -91,7 +91,7 @@ TEST(Heave, SteadyAmplitudeAndPhaseMatchAnalytic) {
   options.rtol = 1e-9;
   options.atol = 1e-11;
   const double period = 2.0 * std::numbers::pi / big_omega;
-  const double t_fit = 60.0 * period; // transient decayed by exp(-sigma t) ~ 1e-27
+  const double t_fit = 40.0 * period; // transient decayed by exp(-sigma t) ~ 8e-10
   // Least squares of z = s sin + c cos over two periods sampled uniformly on dense output.
   double ss = 0.0, cc = 0.0;
   const int n = 400;
