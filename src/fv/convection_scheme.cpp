@@ -141,25 +141,25 @@ void register_builtin_convection_schemes(ConvectionSchemeRegistry &reg) {
   using P = const std::vector<double> &;
   reg.add("upwind", 0, "first-order upwind", [](P) { return std::make_unique<Upwind>(); });
   reg.add("linear", 0, "distance-weighted linear interpolation",
-        [](P) { return std::make_unique<Linear>(); });
+          [](P) { return std::make_unique<Linear>(); });
   reg.add("central", 0, "gradient-corrected central differencing",
-        [](P) { return std::make_unique<Blended>(1.0, "central"); });
+          [](P) { return std::make_unique<Blended>(1.0, "central"); });
   reg.add("blended", 1, "γ central + (1 − γ) upwind, γ ∈ [0, 1]", [](P p) {
     check_unit_interval(p[0], "blended");
     return std::make_unique<Blended>(p[0], "blended");
   });
   reg.add("linear_upwind", 0, "second-order upwind (gradient extrapolation)",
-        [](P) { return std::make_unique<LinearUpwind>(); });
+          [](P) { return std::make_unique<LinearUpwind>(); });
   reg.add("van_leer", 0, "TVD, van Leer (1974)",
-        [](P) { return std::make_unique<Limited>("van_leer", van_leer); });
+          [](P) { return std::make_unique<Limited>("van_leer", van_leer); });
   reg.add("minmod", 0, "TVD, MINMOD (Roe 1986)",
-        [](P) { return std::make_unique<Limited>("minmod", minmod); });
+          [](P) { return std::make_unique<Limited>("minmod", minmod); });
   reg.add("superbee", 0, "TVD, SUPERBEE (Roe 1985)",
-        [](P) { return std::make_unique<Limited>("superbee", superbee); });
+          [](P) { return std::make_unique<Limited>("superbee", superbee); });
   reg.add("van_albada", 0, "TVD, van Albada et al. (1982)",
-        [](P) { return std::make_unique<Limited>("van_albada", van_albada); });
+          [](P) { return std::make_unique<Limited>("van_albada", van_albada); });
   reg.add("mc", 0, "TVD, monotonised central (van Leer 1977)",
-        [](P) { return std::make_unique<Limited>("mc", mc); });
+          [](P) { return std::make_unique<Limited>("mc", mc); });
   reg.add("limited_linear", 1, "TVD, OpenFOAM limitedLinear ψ = max(0, min(2r/k, 1))", [](P p) {
     check_unit_interval(p[0], "limited_linear");
     const double k = std::max(p[0], 1e-6);
