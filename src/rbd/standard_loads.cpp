@@ -2,6 +2,7 @@
 #include "vtank/rbd/standard_loads.hpp"
 
 #include "vtank/core/error.hpp"
+#include "vtank/core/rotation.hpp"
 
 #include <cmath>
 
@@ -13,6 +14,17 @@ namespace {
 Vec3 earth_z_in_body(const Quat &q) {
   return Vec3(2.0 * (q.x() * q.z() - q.w() * q.y()), 2.0 * (q.y() * q.z() + q.w() * q.x()),
               1.0 - 2.0 * (q.x() * q.x() + q.y() * q.y()));
+}
+
+// Generalized force of a constant earth-vertical force f Z through a body point c: the force
+// in body axes is f z_b with z_b = T^T Z; rotating the body by theta (body axes) changes it by
+// f z_b x theta, so d(force)/d(theta) = f [z_b]x and d(moment)/d(theta) = [c]x f [z_b]x.
+LoadJacobian vertical_force_jacobian(double f, const Vec3 &c, const Quat &q) {
+  LoadJacobian j = LoadJacobian::Zero();
+  const Mat3 d_force = f * skew(earth_z_in_body(q));
+  j.block<3, 3>(0, 3) = d_force;
+  j.block<3, 3>(3, 3) = skew(c) * d_force;
+  return j;
 }
 
 } // namespace
@@ -34,6 +46,10 @@ void Gravity::accumulate(double, const BodyState &state, Vec6 &tau) const {
   tau.tail<3>() += cg_.cross(force);
 }
 
+std::optional<LoadJacobian> Gravity::jacobian(double, const BodyState &state) const {
+  return vertical_force_jacobian(-weight_, cg_, state.pose.orientation);
+}
+
 Buoyancy::Buoyancy(double volume, const Vec3 &centre, double density, double g)
     : force_(density * g * volume), centre_(centre) {
   if (!(volume >= 0.0) || !(density > 0.0) || !(g >= 0.0))
@@ -49,6 +65,10 @@ void Buoyancy::accumulate(double, const BodyState &state, Vec6 &tau) const {
   const Vec3 force = force_ * earth_z_in_body(state.pose.orientation);
   tau.head<3>() += force;
   tau.tail<3>() += centre_.cross(force);
+}
+
+std::optional<LoadJacobian> Buoyancy::jacobian(double, const BodyState &state) const {
+  return vertical_force_jacobian(force_, centre_, state.pose.orientation);
 }
 
 HydrostaticRestoring::HydrostaticRestoring(const Mat3 &stiffness, double z_equilibrium)

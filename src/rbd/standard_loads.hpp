@@ -9,11 +9,14 @@
 namespace vtank::rbd {
 
 /// Weight m g along -Z (earth) through the centre of gravity (body point relative to O).
+/// Jacobian analytic.
 class Gravity final : public Load {
 public:
   Gravity(double mass, const Vec3 &cg, double g = units::g0);
   [[nodiscard]] Wrench wrench(double t, const BodyState &state) const override;
   [[nodiscard]] std::string name() const override { return "gravity"; }
+  [[nodiscard]] std::optional<LoadJacobian> jacobian(double t,
+                                                     const BodyState &state) const override;
   void accumulate(double t, const BodyState &state, Vec6 &tau) const override;
 
 private:
@@ -22,12 +25,15 @@ private:
 };
 
 /// Buoyancy rho g V along +Z through the centre of buoyancy (body point relative to O); for
-/// deeply submerged bodies, whose displaced volume does not change with the motion.
+/// deeply submerged bodies, whose displaced volume does not change with the motion. Jacobian
+/// analytic.
 class Buoyancy final : public Load {
 public:
   Buoyancy(double volume, const Vec3 &centre, double density = 1000.0, double g = units::g0);
   [[nodiscard]] Wrench wrench(double t, const BodyState &state) const override;
   [[nodiscard]] std::string name() const override { return "buoyancy"; }
+  [[nodiscard]] std::optional<LoadJacobian> jacobian(double t,
+                                                     const BodyState &state) const override;
   void accumulate(double t, const BodyState &state, Vec6 &tau) const override;
 
 private:

@@ -99,11 +99,18 @@ TEST(Load, AnalyticJacobianMatchesNumerical) {
   const auto analytic = damping.jacobian(0.0, s);
   ASSERT_TRUE(analytic.has_value());
   EXPECT_LT((*analytic - numerical_jacobian(damping, 0.0, s)).norm(), 1e-6);
-  // Gravity through an offset CG has no analytic Jacobian; numerically dM/dtheta is nonzero.
-  const Gravity gravity(5.0, Vec3(0.0, 0.0, -0.3));
-  EXPECT_FALSE(gravity.jacobian(0.0, s).has_value());
-  const LoadJacobian j = numerical_jacobian(gravity, 0.0, s);
-  EXPECT_GT(j.block(3, 3, 3, 3).norm(), 1.0);
+  // Gravity and buoyancy through offset points: the rotation derivatives.
+  const Gravity gravity(5.0, Vec3(0.1, 0.0, -0.3));
+  const Buoyancy buoyancy(0.004, Vec3(0.05, 0.02, 0.2));
+  for (const Load *load :
+       {static_cast<const Load *>(&gravity), static_cast<const Load *>(&buoyancy)}) {
+    const auto j = load->jacobian(0.0, s);
+    ASSERT_TRUE(j.has_value());
+    const LoadJacobian numeric = numerical_jacobian(*load, 0.0, s);
+    EXPECT_GT(numeric.block(3, 3, 3, 3).norm(), 1.0);
+    EXPECT_LT((*j - numeric).norm(), 1e-6 * numeric.norm());
+  }
+  EXPECT_FALSE(HydrostaticRestoring(Mat3::Identity(), 0.0).jacobian(0.0, s).has_value());
 }
 
 TEST(Load, GravityAndBuoyancyGiveTheRightingMoment) {
