@@ -23,6 +23,7 @@ vertices ((0 0 0) (1 0 0) (1 1 0) (0 1 0) (0 0 1) (1 0 1) (1 1 1) (0 1 1));
 blocks (hex (0 1 2 3 4 5 6 7) ($N $N $N) simpleGrading (1 1 1));
 edges ();
 boundary ();
+defaultPatch { name walls; type wall; }
 EOT
 } > "$CASE/system/blockMeshDict"
 { header dictionary controlDict; cat <<EOT
@@ -31,8 +32,11 @@ writeControl timeStep; writeInterval 1; writeFormat binary; writePrecision 15; w
 timeFormat general; runTimeModifiable false;
 EOT
 } > "$CASE/system/controlDict"
-wall() { local t0 t1; t0=$(date +%s.%N); "$@" > /dev/null 2>&1; t1=$(date +%s.%N); echo "$t1 - $t0" | bc; }
+{ header dictionary fvSchemes; echo 'ddtSchemes {} gradSchemes {} divSchemes {} laplacianSchemes {} interpolationSchemes {} snGradSchemes {}'; } > "$CASE/system/fvSchemes"
+{ header dictionary fvSolution; echo 'solvers {}'; } > "$CASE/system/fvSolution"
+wall() { local t0 t1; t0=$(date +%s.%N); "$@" > "$WORK/log" 2>&1; t1=$(date +%s.%N); echo "$t1 - $t0" | bc; }
 echo "OpenFOAM blockMesh ${N}^3 (binary write) $(wall blockMesh -case "$CASE") s"
 echo "OpenFOAM checkMesh ${N}^3 $(wall checkMesh -case "$CASE") s"
+grep -q "Mesh OK" "$WORK/log" || { echo "checkMesh failed:"; tail -20 "$WORK/log"; exit 1; }
 echo "vtank (best of 2, in-process):"
 "$BENCH" "$N" 4 "$CASE"
