@@ -40,27 +40,10 @@ int run_maneuver_case(const config::Table &root, const std::filesystem::path &ou
   return 0;
 }
 
-std::vector<std::pair<std::string, double>> evaluate_maneuver_case(const config::Table &root) {
-  maneuver::Case c = maneuver::parse_case(root);
-  c.output.timeseries = false;
-  const maneuver::CaseResult result = maneuver::run_case(c, {});
-  std::vector<std::pair<std::string, double>> values;
-  for (const auto &m : result.maneuvers) {
-    for (const auto &metric : m.metrics) {
-      values.emplace_back(m.name + "." + metric.name, metric.value);
-    }
-    for (const auto &check : m.imo) {
-      values.emplace_back(m.name + ".imo_pass." + check.criterion, check.pass ? 1.0 : 0.0);
-    }
-  }
-  return values;
-}
-
 } // namespace
 
 const CaseKind &maneuver_case_kind() {
-  static const CaseKind kind{"system-based maneuvering", resolve_maneuver_case, run_maneuver_case,
-                             evaluate_maneuver_case};
+  static const CaseKind kind{"system-based maneuvering", resolve_maneuver_case, run_maneuver_case};
   return kind;
 }
 

@@ -19,9 +19,6 @@ struct CaseKind {
   std::function<toml::table(const config::Table &root)> resolve;
   /// Runs the case, writing results under the output folder; returns the exit code.
   std::function<int(const config::Table &root, const std::filesystem::path &output)> run;
-  /// Runs the case without writing files and returns its metrics as (name, value) pairs, in a
-  /// stable order; used by sweeps. Must be safe to call from several threads at once.
-  std::function<std::vector<std::pair<std::string, double>>(const config::Table &root)> evaluate;
 };
 
 /// The kind of system-based maneuvering cases (`vtank run`).

@@ -8,14 +8,11 @@
 #include "vtank/core/atomic_file.hpp"
 #include "vtank/core/error.hpp"
 #include "vtank/core/log.hpp"
-#include "vtank/core/progress.hpp"
+#include "vtank/maneuver/sweep.hpp"
 
 #include <algorithm>
-#include <atomic>
-#include <chrono>
-#include <map>
+#include <cmath>
 #include <memory>
-#include <mutex>
 #include <sstream>
 #include <thread>
 
@@ -51,102 +48,76 @@ std::string csv_field(const std::string &text) {
   return out + "\"";
 }
 
-std::string format_value(double value) {
-  std::ostringstream text;
-  text.precision(10);
-  text << value;
-  return text.str();
+/// sweep.csv: one row per variant and maneuver — the variant number, the varied values, the
+/// maneuver, its metrics (empty where a maneuver has no such metric) and a status.
+std::string sweep_table(const Variants &variants, const maneuver::SweepTable &table) {
+  std::ostringstream out;
+  out << "variant";
+  for (const auto &key : variants.keys) {
+    out << "," << csv_field(key);
+  }
+  out << ",maneuver";
+  for (const auto &column : table.columns) {
+    out << "," << csv_field(column);
+  }
+  out << ",status\n";
+  out.precision(10);
+  // Each variant contributes one row per maneuver of the case, consecutively.
+  const std::size_t per_variant =
+      variants.rows.empty() ? 1 : table.rows.size() / variants.rows.size();
+  if (per_variant * variants.rows.size() != table.rows.size()) {
+    throw RunError("sweep: variants differ in their number of maneuvers");
+  }
+  for (std::size_t i = 0; i < table.rows.size(); ++i) {
+    const std::size_t variant = i / per_variant;
+    const auto &label = table.labels[i];
+    const auto colon = label.rfind(':');
+    out << variant;
+    for (const auto &value : variants.rows.at(variant)) {
+      out << "," << csv_field(value);
+    }
+    out << "," << csv_field(label.substr(colon + 1));
+    for (double value : table.rows[i]) {
+      out << ",";
+      if (!std::isnan(value)) {
+        out << value;
+      }
+    }
+    out << "," << csv_field(table.errors[i].empty() ? "ok" : "failed: " + table.errors[i]) << "\n";
+  }
+  return out.str();
 }
 
 int sweep(const SweepSettings &settings) {
   const auto base = load_case(settings.input);
-  const auto &kind = maneuver_case_kind();
-  kind.resolve(base.root()); // the base case itself must be valid
+  maneuver_case_kind().resolve(base.root()); // the base case itself must be valid
   const auto variants = build_variants(base, settings.vary, settings.list, settings.perturb,
                                        settings.samples, settings.seed);
   if (variants.rows.empty()) {
     throw InputError("sweep: no variants (give --vary key=a,b,..., --list FILE.csv or "
                      "--perturb key=relative_sd)");
   }
+  std::vector<std::vector<std::string>> override_sets;
+  for (const auto &row : variants.rows) {
+    std::vector<std::string> set;
+    for (std::size_t k = 0; k < variants.keys.size(); ++k) {
+      set.push_back(variants.keys[k] + "=" + row[k]);
+    }
+    override_sets.push_back(std::move(set));
+  }
   const unsigned jobs =
       settings.jobs > 0 ? settings.jobs : std::max(1U, std::thread::hardware_concurrency());
   log::info("sweep: {} variants of {} on {} threads", variants.rows.size(),
             settings.input.file.string(), jobs);
-
-  std::vector<VariantResult> results(variants.rows.size());
-  std::atomic<std::size_t> next{0};
-  std::atomic<std::size_t> done{0};
-  Progress progress("sweep", static_cast<double>(variants.rows.size()));
-  std::mutex progress_mutex;
-  const auto start = std::chrono::steady_clock::now();
-  auto worker = [&] {
-    for (std::size_t i = next++; i < variants.rows.size(); i = next++) {
-      auto &result = results[i];
-      try {
-        auto document = base.clone();
-        for (std::size_t k = 0; k < variants.keys.size(); ++k) {
-          document.apply_override(variants.keys[k] + "=" + variants.rows[i][k]);
-        }
-        result.metrics = kind.evaluate(document.root());
-        result.ok = true;
-      } catch (const std::exception &error) {
-        result.error = error.what();
-      }
-      const std::size_t finished = ++done;
-      if (finished % 64 == 0) {
-        const std::lock_guard lock(progress_mutex);
-        progress.update(static_cast<double>(finished));
-      }
-    }
-  };
-  std::vector<std::thread> threads;
-  for (unsigned t = 0; t < jobs; ++t) {
-    threads.emplace_back(worker);
-  }
-  for (auto &thread : threads) {
-    thread.join();
-  }
-  progress.finish();
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-
-  // One table: the varied keys, then the union of metric names in first-seen order.
-  std::vector<std::string> metric_names;
-  for (const auto &result : results) {
-    for (const auto &[name, value] : result.metrics) {
-      if (std::find(metric_names.begin(), metric_names.end(), name) == metric_names.end()) {
-        metric_names.push_back(name);
-      }
-    }
-  }
-  std::ostringstream table;
-  table << "variant";
-  for (const auto &key : variants.keys) {
-    table << "," << csv_field(key);
-  }
-  for (const auto &name : metric_names) {
-    table << "," << csv_field(name);
-  }
-  table << ",status\n";
-  std::size_t failed = 0;
-  for (std::size_t i = 0; i < results.size(); ++i) {
-    table << i;
-    for (const auto &value : variants.rows[i]) {
-      table << "," << csv_field(value);
-    }
-    std::map<std::string, double> values(results[i].metrics.begin(), results[i].metrics.end());
-    for (const auto &name : metric_names) {
-      const auto found = values.find(name);
-      table << "," << (found == values.end() ? std::string() : format_value(found->second));
-    }
-    table << "," << csv_field(results[i].ok ? "ok" : "failed: " + results[i].error) << "\n";
-    failed += results[i].ok ? 0 : 1;
-  }
+  const auto table = maneuver::run_case_sweep(base, override_sets, jobs);
+  const auto failed = static_cast<std::size_t>(std::count_if(
+      table.errors.begin(), table.errors.end(), [](const auto &e) { return !e.empty(); }));
   const auto output =
       settings.output.empty() ? default_output_directory(settings.input.file) : settings.output;
-  write_file_atomically(output / "sweep.csv", table.str());
-  log::info("sweep: {} variants in {:.3f} s ({:.0f} maneuver cases/s), {} failed -> {}",
-            results.size(), seconds, static_cast<double>(results.size()) / seconds, failed,
+  write_file_atomically(output / "sweep.csv", sweep_table(variants, table));
+  log::info("sweep: {} maneuvers in {:.3f} s ({:.0f} maneuvers/s), {} failed -> {}",
+            table.rows.size(), table.wall_time_s,
+            static_cast<double>(table.rows.size()) / table.wall_time_s, failed,
             (output / "sweep.csv").string());
   return failed == 0 ? 0 : 1;
 }

@@ -1,6 +1,7 @@
 #include "commands/sweep_variants.hpp"
 
 #include "vtank/core/error.hpp"
+#include "vtank/maneuver/sweep.hpp"
 
 #include <cmath>
 #include <fstream>
@@ -31,33 +32,6 @@ std::pair<std::string, std::string> split_assignment(const std::string &text,
                      "'" + text + "' is not of the form key.path=value");
   }
   return {text.substr(0, equals), text.substr(equals + 1)};
-}
-
-Variants grid(const std::vector<std::string> &vary) {
-  Variants variants;
-  std::vector<std::vector<std::string>> values;
-  for (const auto &item : vary) {
-    auto [key, list] = split_assignment(item, "--vary");
-    variants.keys.push_back(key);
-    values.push_back(split(list, ','));
-  }
-  std::vector<std::size_t> index(values.size(), 0);
-  while (true) {
-    std::vector<std::string> row;
-    for (std::size_t k = 0; k < values.size(); ++k) {
-      row.push_back(values[k][index[k]]);
-    }
-    variants.rows.push_back(std::move(row));
-    std::size_t k = values.size();
-    while (k > 0 && ++index[k - 1] == values[k - 1].size()) {
-      index[k - 1] = 0;
-      --k;
-    }
-    if (k == 0) {
-      break;
-    }
-  }
-  return variants;
 }
 
 Variants csv_list(const std::filesystem::path &list) {
@@ -135,7 +109,21 @@ Variants build_variants(const config::Document &base, const std::vector<std::str
     throw InputError("sweep: give only one of --vary, --list and --perturb");
   }
   if (!vary.empty()) {
-    return grid(vary);
+    Variants variants;
+    std::vector<maneuver::SweepAxis> axes;
+    for (const auto &item : vary) {
+      auto [key, values] = split_assignment(item, "--vary");
+      variants.keys.push_back(key);
+      axes.push_back({key, split(values, ',')});
+    }
+    for (const auto &set : maneuver::sweep_grid(axes)) {
+      std::vector<std::string> row;
+      for (const auto &assignment : set) {
+        row.push_back(assignment.substr(assignment.find('=') + 1));
+      }
+      variants.rows.push_back(std::move(row));
+    }
+    return variants;
   }
   if (!list.empty()) {
     return csv_list(list);

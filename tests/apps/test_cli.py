@@ -124,9 +124,16 @@ class CommandLine(unittest.TestCase):
                        "--output", out, "-j", "2")
         self.assertEqual(result.returncode, 0, result.stderr)
         rows = (out / "sweep.csv").read_text().splitlines()
-        self.assertEqual(len(rows), 4)
-        self.assertTrue(rows[0].startswith("variant,maneuvers[0].rudder_angle_deg,"))
+        maneuvers = EXAMPLE.read_text().count("[[maneuvers]]")
+        self.assertEqual(len(rows), 1 + 3 * maneuvers)  # one row per variant and maneuver
+        self.assertTrue(rows[0].startswith("variant,maneuvers[0].rudder_angle_deg,maneuver,"))
         self.assertTrue(all(row.endswith(",ok") for row in rows[1:]))
+        header = rows[0].split(",")
+        advance = header.index("advance_L")
+        first = [row.split(",") for row in rows[1:] if row.split(",")[2] == "turning_35_starboard"]
+        self.assertEqual([r[1] for r in first], ["15", "25", "35"])
+        # More rudder, shorter advance.
+        self.assertGreater(float(first[0][advance]), float(first[2][advance]))
 
 
 if __name__ == "__main__":
