@@ -95,6 +95,81 @@ std::vector<Zone> read_zones(const std::string &file, const char *labels_key) {
 
 } // namespace
 
+std::vector<Index> upper_triangular_order(std::vector<Index> &offsets, std::vector<Index> &points,
+                                          std::vector<Index> &owner,
+                                          std::vector<Index> &neighbour) {
+  const std::size_t ni = neighbour.size();
+  if (ni > owner.size() || offsets.size() != owner.size() + 1) {
+    return {}; // inconsistent sizes: PolyMesh reports them
+  }
+  bool ordered = true;
+  for (std::size_t f = 0; f < ni && ordered; ++f) {
+    ordered =
+        owner[f] < neighbour[f] && (f == 0 || owner[f] > owner[f - 1] ||
+                                    (owner[f] == owner[f - 1] && neighbour[f] >= neighbour[f - 1]));
+  }
+  if (ordered) {
+    return {};
+  }
+  std::vector<bool> flip(ni, false);
+  for (std::size_t f = 0; f < ni; ++f) {
+    if (owner[f] > neighbour[f]) {
+      std::swap(owner[f], neighbour[f]);
+      flip[f] = true;
+    }
+  }
+  std::vector<std::size_t> order(ni);
+  for (std::size_t f = 0; f < ni; ++f) {
+    order[f] = f;
+  }
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return owner[a] != owner[b] ? owner[a] < owner[b] : neighbour[a] < neighbour[b];
+  });
+  // map[old] = new face index, encoded as -(new + 1) when the face was reversed.
+  std::vector<Index> map(owner.size());
+  std::vector<Index> new_offsets{0};
+  std::vector<Index> new_points;
+  std::vector<Index> new_owner;
+  std::vector<Index> new_neighbour;
+  auto copy_face = [&](std::size_t f, bool reverse) {
+    const auto b = static_cast<std::size_t>(offsets[f]);
+    const auto e = static_cast<std::size_t>(offsets[f + 1]);
+    if (b > e || e > points.size()) {
+      return false;
+    }
+    if (reverse) {
+      new_points.insert(new_points.end(), points.rbegin() + static_cast<long>(points.size() - e),
+                        points.rbegin() + static_cast<long>(points.size() - b));
+    } else {
+      new_points.insert(new_points.end(), points.begin() + static_cast<long>(b),
+                        points.begin() + static_cast<long>(e));
+    }
+    new_offsets.push_back(static_cast<Index>(new_points.size()));
+    return true;
+  };
+  for (std::size_t k = 0; k < ni; ++k) {
+    const std::size_t f = order[k];
+    if (!copy_face(f, flip[f])) {
+      return {};
+    }
+    map[f] = flip[f] ? -static_cast<Index>(k) - 1 : static_cast<Index>(k);
+    new_owner.push_back(owner[f]);
+    new_neighbour.push_back(neighbour[f]);
+  }
+  for (std::size_t f = ni; f < owner.size(); ++f) {
+    if (!copy_face(f, false)) {
+      return {};
+    }
+    map[f] = static_cast<Index>(f);
+    new_owner.push_back(owner[f]);
+  }
+  offsets = std::move(new_offsets);
+  points = std::move(new_points);
+  owner = std::move(new_owner);
+  neighbour = std::move(new_neighbour);
+  return map;
+}
+
 std::string find_foam_mesh_dir(const std::string &path) {
   const fs::path p(path);
   for (const fs::path &dir : {p / "constant" / "polyMesh", p / "polyMesh", p}) {
@@ -128,6 +203,10 @@ PolyMesh read_foam_mesh(const std::string &path) {
                      std::to_string(owner.size()) + " owners for " +
                          std::to_string(offsets.size() - 1) + " faces");
   }
+  // Meshes from other tools may list internal faces in any order (or owner > neighbour):
+  // renumber them into OpenFOAM's upper-triangular order, as renumberMesh would.
+  const std::vector<Index> face_map =
+      upper_triangular_order(offsets, face_points, owner, neighbour);
   PolyMesh mesh = [&] {
     try {
       return PolyMesh(std::move(points), std::move(offsets), std::move(face_points),
@@ -150,11 +229,19 @@ PolyMesh read_foam_mesh(const std::string &path) {
   }
   if (has_file(dir, "faceZones")) {
     auto zones = read_zones((dir / "faceZones").string(), "faceLabels");
-    for (const auto &z : zones) {
-      for (Index f : z.items) {
+    for (auto &z : zones) {
+      for (std::size_t i = 0; i < z.items.size(); ++i) {
+        Index &f = z.items[i];
         if (f < 0 || f >= mesh.n_faces()) {
           throw InputError(SourceLocation{(dir / "faceZones").string(), 0, z.name},
                            "face " + std::to_string(f) + " out of range");
+        }
+        if (!face_map.empty()) {
+          const Index mapped = face_map[static_cast<std::size_t>(f)];
+          if (mapped < 0 && i < z.flip.size()) {
+            z.flip[i] ^= 1U; // the face was turned round
+          }
+          f = mapped < 0 ? -mapped - 1 : mapped;
         }
       }
     }

@@ -5,6 +5,7 @@
 #include "vtank/mesh/poly_mesh.hpp"
 
 #include <string>
+#include <vector>
 
 namespace vtank::mesh {
 
@@ -16,6 +17,12 @@ namespace vtank::mesh {
 /// Reads the mesh of an OpenFOAM case (or polyMesh) directory. Bad or missing files give an
 /// InputError naming the file and line.
 [[nodiscard]] PolyMesh read_foam_mesh(const std::string &path);
+
+/// Renumbers internal faces into OpenFOAM's upper-triangular order (turning faces with
+/// owner > neighbour round). Returns the old → new face map (-(new + 1) for turned faces), or
+/// an empty map when the faces were already in order (arrays untouched).
+std::vector<Index> upper_triangular_order(std::vector<Index> &offsets, std::vector<Index> &points,
+                                          std::vector<Index> &owner, std::vector<Index> &neighbour);
 
 /// Writes `mesh` as an ASCII polyMesh into directory `poly_mesh_dir` (created if needed).
 /// Only owned cells and non-processor patches are written meaningfully (serial meshes).

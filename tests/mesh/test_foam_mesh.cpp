@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -128,6 +129,85 @@ std::string error_of(const std::function<void()> &f) {
     return e.what();
   }
   return "no error";
+}
+
+TEST(FoamMesh, UnorderedInternalFacesAreRenumbered) {
+  // Internal faces in reverse order and every second one turned round (owner > neighbour), as
+  // meshes from other tools may come; a face zone on face 0 follows its face.
+  PolyMesh m = distort_mesh(box_mesh(Vec3(0, 0, 0), Vec3(1, 1, 1), {3, 3, 2}), 0.2, 5);
+  m.set_face_zones({Zone{"z", {0}, {0}}});
+  const auto dir = std::filesystem::temp_directory_path() / "vtank_foam_unordered";
+  std::filesystem::remove_all(dir);
+  const auto poly = dir / "constant" / "polyMesh";
+  write_foam_mesh(m, poly.string());
+  const Index ni = m.n_internal_faces();
+  std::vector<Index> order;
+  for (Index f = ni - 1; f >= 0; --f) {
+    order.push_back(f);
+  }
+  for (Index f = ni; f < m.n_faces(); ++f) {
+    order.push_back(f);
+  }
+  auto header = [](std::ofstream &out, const char *cls) {
+    out << "FoamFile { version 2.0; format ascii; class " << cls << "; }\n";
+  };
+  std::ofstream faces(poly / "faces");
+  std::ofstream owner(poly / "owner");
+  std::ofstream neighbour(poly / "neighbour");
+  header(faces, "faceList");
+  header(owner, "labelList");
+  header(neighbour, "labelList");
+  faces << m.n_faces() << "(\n";
+  owner << m.n_faces() << "(\n";
+  neighbour << ni << "(\n";
+  Index new_index_of_zero = -1;
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    const Index f = order[k];
+    const bool turn = f < ni && k % 2 == 1;
+    auto pts = m.face_points(f);
+    std::vector<Index> v(pts.begin(), pts.end());
+    if (turn) {
+      std::reverse(v.begin(), v.end());
+    }
+    faces << v.size() << "(";
+    for (Index p : v) {
+      faces << p << " ";
+    }
+    faces << ")\n";
+    owner << (turn ? m.neighbour(f) : m.owner(f)) << "\n";
+    if (f < ni) {
+      neighbour << (turn ? m.owner(f) : m.neighbour(f)) << "\n";
+    }
+    if (f == 0) {
+      new_index_of_zero = static_cast<Index>(k);
+    }
+  }
+  faces << ")\n";
+  owner << ")\n";
+  neighbour << ")\n";
+  faces.close();
+  owner.close();
+  neighbour.close();
+  {
+    std::ofstream zones(poly / "faceZones");
+    header(zones, "regIOobject");
+    zones << "1(z { type faceZone; faceLabels List<label> 1(" << new_index_of_zero
+          << "); flipMap List<bool> 1(0); })\n";
+  }
+  const PolyMesh r = read_foam_mesh(dir.string());
+  ASSERT_EQ(r.n_internal_faces(), ni);
+  for (Index c = 0; c < m.n_cells(); ++c) {
+    EXPECT_NEAR(r.cell_volume(c), m.cell_volume(c), 1e-15);
+  }
+  for (Index f = 0; f < ni; ++f) {
+    EXPECT_EQ(r.owner(f), m.owner(f));
+    EXPECT_EQ(r.neighbour(f), m.neighbour(f));
+  }
+  ASSERT_EQ(r.face_zones().size(), 1U);
+  EXPECT_EQ(r.face_zones()[0].items[0], 0);
+  // Face 0 went to the end of the reversed list (index ni - 1): turned if ni - 1 is odd.
+  EXPECT_EQ(r.face_zones()[0].flip[0], (ni - 1) % 2 == 1 ? 1 : 0);
+  std::filesystem::remove_all(dir);
 }
 
 TEST(FoamMesh, MissingBoundaryFileIsNamed) {
