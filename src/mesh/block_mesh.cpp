@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <numbers>
 #include <unordered_set>
@@ -284,14 +285,19 @@ PolyMesh channel_2d(double length, double height, Index nx, Index ny, double wal
   return generate_block_mesh(spec);
 }
 
-PolyMesh cylinder_o_grid(double r, double r_outer, Index n_around, Index n_radial,
-                         double radial_grading, double span, Index nz, bool two_d, CellKind kind) {
-  if (n_around < 4 || n_around % 4 != 0 || !(r > 0) || !(r_outer > r)) {
-    throw InputError("cylinder_o_grid: need n_around divisible by 4 and 0 < r < r_outer");
+namespace {
+
+// Four 90° blocks between an inner contour and an outer circle, both functions of the angle.
+PolyMesh o_grid(const std::function<Vec3(double)> &inner, const std::function<Vec3(double)> &outer,
+                const char *wall, Index n_around, Index n_radial, double radial_grading,
+                double span, Index nz, bool two_d, CellKind kind) {
+  if (n_around < 4 || n_around % 4 != 0) {
+    throw InputError("O-grid: n_around must be divisible by 4 (got " + std::to_string(n_around) +
+                     ")");
   }
   BlockMeshSpec spec;
   spec.kind = kind;
-  spec.patch_types = {{"cylinder", "wall"}, {"farfield", "patch"}};
+  spec.patch_types = {{wall, "wall"}, {"farfield", "patch"}};
   if (two_d) {
     spec.patch_types.emplace_back("frontAndBack", "empty");
   } else {
@@ -300,16 +306,18 @@ PolyMesh cylinder_o_grid(double r, double r_outer, Index n_around, Index n_radia
   }
   for (int q = 0; q < 4; ++q) {
     Block b;
-    const double theta0 = q * 0.5 * std::numbers::pi;
-    // s: radial (outwards), t: angle (counter-clockwise), u: z -> right-handed.
+    // s: radial (outwards), t: angle (counter-clockwise), u: z -> right-handed. The angle of
+    // node t is computed from the global node number so that block seams coincide exactly.
+    const Index per_block = n_around / 4;
     b.map = [=](double s, double t, double u) {
-      const double radius = r + (r_outer - r) * s;
-      const double theta = theta0 + 0.5 * std::numbers::pi * t;
-      return Vec3(radius * std::cos(theta), radius * std::sin(theta), span * u);
+      const double node = q * per_block + t * per_block;
+      const double theta = 2.0 * std::numbers::pi * node / static_cast<double>(n_around);
+      const Vec3 x = (1.0 - s) * inner(theta) + s * outer(theta);
+      return Vec3(x.x(), x.y(), span * u);
     };
-    b.cells = {n_radial, n_around / 4, nz};
+    b.cells = {n_radial, per_block, nz};
     b.grading = {radial_grading, 1.0, 1.0};
-    b.patches = {"cylinder",
+    b.patches = {wall,
                  "farfield",
                  "",
                  "",
@@ -318,6 +326,45 @@ PolyMesh cylinder_o_grid(double r, double r_outer, Index n_around, Index n_radia
     spec.blocks.push_back(b);
   }
   return generate_block_mesh(spec);
+}
+
+} // namespace
+
+PolyMesh cylinder_o_grid(double r, double r_outer, Index n_around, Index n_radial,
+                         double radial_grading, double span, Index nz, bool two_d, CellKind kind) {
+  if (!(r > 0) || !(r_outer > r)) {
+    throw InputError("cylinder_o_grid: need 0 < r < r_outer");
+  }
+  auto circle = [](double radius) {
+    return [radius](double theta) {
+      return Vec3(radius * std::cos(theta), radius * std::sin(theta), 0.0);
+    };
+  };
+  return o_grid(circle(r), circle(r_outer), "cylinder", n_around, n_radial, radial_grading, span,
+                nz, two_d, kind);
+}
+
+double naca_half_thickness(double thickness, double chord, double x) {
+  const double xc = std::clamp(x / chord, 0.0, 1.0);
+  return 5.0 * thickness * chord *
+         (0.2969 * std::sqrt(xc) - 0.1260 * xc - 0.3516 * xc * xc + 0.2843 * xc * xc * xc -
+          0.1036 * xc * xc * xc * xc);
+}
+
+PolyMesh naca_o_grid(double thickness, double chord, double r_outer, Index n_around, Index n_radial,
+                     double radial_grading, double span, Index nz, bool two_d, CellKind kind) {
+  if (!(thickness > 0 && thickness < 0.5) || !(chord > 0) || !(r_outer > chord)) {
+    throw InputError("naca_o_grid: need 0 < thickness < 0.5, chord > 0 and r_outer > chord");
+  }
+  auto foil = [=](double theta) {
+    const double x = 0.5 * chord * (1.0 + std::cos(theta));
+    const double y = naca_half_thickness(thickness, chord, x);
+    return Vec3(x, std::sin(theta) >= 0.0 ? y : -y, 0.0);
+  };
+  auto circle = [=](double theta) {
+    return Vec3(0.5 * chord + r_outer * std::cos(theta), r_outer * std::sin(theta), 0.0);
+  };
+  return o_grid(foil, circle, "foil", n_around, n_radial, radial_grading, span, nz, two_d, kind);
 }
 
 PolyMesh with_points(const PolyMesh &mesh, std::vector<Vec3> points) {

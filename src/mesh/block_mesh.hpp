@@ -69,6 +69,18 @@ struct BlockMeshSpec {
                                        double radial_grading, double span, Index nz, bool two_d,
                                        CellKind kind = CellKind::hexahedra);
 
+/// O-grid around a NACA 4-digit symmetric foil (thickness ratio `thickness`, e.g. 0.12 for NACA
+/// 0012; closed trailing edge, last coefficient −0.1036) of chord `chord` along x with its leading
+/// edge at the origin, out to a circle of radius `r_outer` about mid-chord. Surface nodes are
+/// cosine-spaced (θ uniform, x = c(1 + cos θ)/2); the same block layout and patches as
+/// cylinder_o_grid, with "foil" (wall) instead of "cylinder". Abbott & von Doenhoff (1959) §6.4.
+[[nodiscard]] PolyMesh naca_o_grid(double thickness, double chord, double r_outer, Index n_around,
+                                   Index n_radial, double radial_grading, double span, Index nz,
+                                   bool two_d, CellKind kind = CellKind::hexahedra);
+
+/// Upper-surface half thickness y_t(x) of a NACA 4-digit section with a closed trailing edge [m].
+[[nodiscard]] double naca_half_thickness(double thickness, double chord, double x);
+
 /// Moves every point that lies on no boundary face other than "empty" ones by a pseudo-random
 /// displacement of up to `amplitude` × (shortest edge at that point) per component. On meshes
 /// with empty patches (2-D) the motion is in the x-y plane and identical for points with the same

@@ -184,6 +184,41 @@ TEST(PolyMeshGeometry, CylinderOGridVolumeIsTheExactPolygonAnnulus) {
   EXPECT_GT(min_volume(tets), 0.0);
 }
 
+TEST(PolyMeshGeometry, NacaOGridEnclosesTheFoilPolygon) {
+  // Volume = (outer polygon − foil polygon) × span, polygons through the same surface nodes.
+  const double t = 0.12;
+  const double c = 1.0;
+  const double ro = 8.0;
+  const Index n = 64;
+  const PolyMesh m = naca_o_grid(t, c, ro, n, 16, 20.0, 0.1, 1, true);
+  EXPECT_EQ(m.find_patch("defaultFaces"), -1);
+  EXPECT_GT(min_volume(m), 0.0);
+  EXPECT_LT(max_closure_error(m), 1e-14);
+  auto shoelace = [&](auto &&x_of) {
+    double a = 0.0;
+    for (Index i = 0; i < n; ++i) {
+      const Vec3 p = x_of(2 * std::numbers::pi * i / n);
+      const Vec3 q = x_of(2 * std::numbers::pi * (i + 1) / n);
+      a += 0.5 * (p.x() * q.y() - q.x() * p.y());
+    }
+    return a;
+  };
+  const double foil = shoelace([&](double th) {
+    const double x = 0.5 * c * (1 + std::cos(th));
+    const double y = naca_half_thickness(t, c, x);
+    return Vec3(x, std::sin(th) >= 0 ? y : -y, 0);
+  });
+  const double outer =
+      shoelace([&](double th) { return Vec3(0.5 * c + ro * std::cos(th), ro * std::sin(th), 0); });
+  EXPECT_NEAR(total_volume(m), (outer - foil) * 0.1, 1e-12);
+  // Exact section area 2∫y_t dx = 10 t c² (0.2969·2/3 − 0.1260/2 − 0.3516/3 + 0.2843/4 −
+  // 0.1036/5) = 0.68088 t c²; the 64-node polygon is within 0.5 % of it.
+  const double exact =
+      10 * t * (0.2969 * 2 / 3 - 0.1260 / 2 - 0.3516 / 3 + 0.2843 / 4 - 0.1036 / 5);
+  EXPECT_NEAR(foil, exact, exact * 5e-3);
+  EXPECT_LT(foil, exact); // inscribed polygon of a convex section
+}
+
 TEST(PolyMeshGeometry, CheckerboardPolyhedraAreClosed) {
   const PolyMesh m = checkerboard_polyhedral_box(Vec3(0, 0, 0), Vec3(1, 2, 1), {3, 3, 3});
   // 14 refined cells × 8 + 13 polyhedra.
