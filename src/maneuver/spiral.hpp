@@ -7,8 +7,8 @@
 /// [[maneuvers]]
 /// type = "spiral"
 /// name = "spiral"
-/// rudder_angles_deg = [15, 10, 5, 2, 1, 0, -1, -2, -5, -10, -15, -10, -5, -2, -1, 0, 1, 2, 5, 10,
-/// 15] hold_time = 0            # s per angle; 0 = 60 L/U0
+/// rudder_angles_deg = [15, 10, 5, 2, 1, 0, -1, -2, -5, -10, -15, -10, -5, -2, 0, 2, 5, 10, 15]
+/// hold_time = 0            # s per angle; 0 = 60 L/U0
 ///
 /// [[maneuvers]]
 /// type = "reverse_spiral"
