@@ -26,7 +26,7 @@ int main(int argc, char **argv) {
   vtank::apps::add_doc_command(app, action);
   vtank::apps::add_sweep_command(app, action);
 #if VTANK_HAS_MESH
-  vtank::apps::add_mesh_command(app);
+  vtank::apps::add_mesh_command(app, action);
 #endif
 
   try {

@@ -21,6 +21,6 @@ void add_doc_command(CLI::App &app, Action &action);
 void add_sweep_command(CLI::App &app, Action &action);
 
 /// `vtank mesh check|convert ...` (CFD core). Defined in mesh_command.cpp.
-void add_mesh_command(CLI::App &app);
+void add_mesh_command(CLI::App &app, Action &action);
 
 } // namespace vtank::apps

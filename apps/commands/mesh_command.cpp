@@ -11,7 +11,6 @@
 #endif
 
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -25,17 +24,7 @@ struct MeshOptions {
   std::string output;
 };
 
-// Run failures (cannot write ...) inside a parse callback: report and exit 1 as documented.
-template <class F> void guarded(F &&f) {
-  try {
-    f();
-  } catch (const RunError &e) {
-    std::fprintf(stderr, "vtank: run failed: %s\n", e.what());
-    std::exit(static_cast<int>(ExitCode::run_failure));
-  }
-}
-
-void check(const std::string &path) {
+int check(const std::string &path) {
   const mesh::PolyMesh m = mesh::read_mesh(path);
   const auto report = mesh::check_mesh_quality(m);
   std::fputs(mesh::format_quality_report(report).c_str(), stdout);
@@ -43,9 +32,10 @@ void check(const std::string &path) {
     throw InputError(SourceLocation{path, 0, ""},
                      "mesh has " + std::to_string(report.errors.size()) + " error(s)");
   }
+  return 0;
 }
 
-void convert(const std::string &in, const std::string &out) {
+int convert(const std::string &in, const std::string &out) {
   const mesh::PolyMesh m = mesh::read_mesh(in);
   const std::filesystem::path p(out);
   const std::string ext = p.extension().string();
@@ -66,11 +56,12 @@ void convert(const std::string &in, const std::string &out) {
   }
   std::printf("wrote %s: %d cells, %d faces, %zu patches\n", out.c_str(), m.n_cells(), m.n_faces(),
               m.patches().size());
+  return 0;
 }
 
 } // namespace
 
-void add_mesh_command(CLI::App &app) {
+void add_mesh_command(CLI::App &app, Action &action) {
   auto options = std::make_shared<MeshOptions>();
   CLI::App *mesh_cmd = app.add_subcommand("mesh", "Check and convert CFD meshes");
   mesh_cmd->require_subcommand(1);
@@ -80,7 +71,8 @@ void add_mesh_command(CLI::App &app) {
       ->add_option("PATH", options->check_path,
                    "OpenFOAM case or polyMesh directory, or Gmsh .msh file")
       ->required();
-  check_cmd->callback([options] { guarded([&] { check(options->check_path); }); });
+  check_cmd->callback(
+      [options, &action] { action = [options] { return check(options->check_path); }; });
   CLI::App *convert_cmd = mesh_cmd->add_subcommand(
       "convert", "Convert between OpenFOAM (directory), Gmsh (.msh) and VTK (.vtu, output only)");
   convert_cmd->add_option("IN", options->input, "OpenFOAM case directory or .msh file")->required();
@@ -88,7 +80,9 @@ void add_mesh_command(CLI::App &app) {
       ->add_option("OUT", options->output,
                    "OpenFOAM case directory (no extension), .msh or .vtu file")
       ->required();
-  convert_cmd->callback([options] { guarded([&] { convert(options->input, options->output); }); });
+  convert_cmd->callback([options, &action] {
+    action = [options] { return convert(options->input, options->output); };
+  });
 }
 
 } // namespace vtank::apps

@@ -4,6 +4,7 @@
 #include "vtank/core/log.hpp"
 
 #include <cstdlib>
+#include <sys/wait.h>
 
 namespace vtank::apps {
 
@@ -38,14 +39,19 @@ void make_plots(const std::filesystem::path &output, bool required) {
     unavailable("the plot tool " + tool.string() + " is missing (set VTANK_PLOT_TOOL)");
     return;
   }
-  if (std::system("python3 -c 'import matplotlib' >/dev/null 2>&1") != 0) {
+  // The tool exits with 3 when no python3 on the machine has matplotlib (it tries the system
+  // interpreter itself), 2 on bad input; the shell gives 127 when python3 is missing.
+  const std::string command =
+      "python3 " + quoted(tool.string()) + " --quiet " + quoted(output.string());
+  const int status = std::system(command.c_str());
+  const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  if (code == 3 || code == 127) {
     unavailable("python3 with matplotlib is not available (apt-get install python3-matplotlib)");
     return;
   }
-  const std::string command = "python3 " + quoted(tool.string()) + " " + quoted(output.string());
-  if (std::system(command.c_str()) != 0) {
-    unavailable("the plot tool failed on " + output.string());
-    return;
+  if (code != 0) {
+    throw RunError("the plot tool failed on " + output.string() + " (exit code " +
+                   std::to_string(code) + ")");
   }
   log::info("plots and report written to {}", output.string());
 }
