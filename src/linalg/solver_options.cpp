@@ -1,11 +1,11 @@
 #include "vtank/linalg/solver_options.hpp"
 
+#include "vtank/core/config/schema_support.hpp"
 #include "vtank/core/error.hpp"
 
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <numeric>
 
 namespace vtank::linalg {
 namespace {
@@ -57,24 +57,14 @@ bool parse_bool(const std::string &text, const std::string &key) {
 } // namespace
 
 std::string nearest_name(const std::string &word, const std::vector<std::string> &choices) {
+  // The case-file machinery's edit distance; a far-off word still gets the closest choice.
   std::string best;
-  std::size_t best_d = static_cast<std::size_t>(-1);
-  for (const auto &c : choices) {
-    // Levenshtein distance, one row.
-    std::vector<std::size_t> row(c.size() + 1);
-    std::iota(row.begin(), row.end(), std::size_t{0});
-    for (std::size_t i = 1; i <= word.size(); ++i) {
-      std::size_t diag = row[0];
-      row[0] = i;
-      for (std::size_t j = 1; j <= c.size(); ++j) {
-        const std::size_t up = row[j];
-        row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (word[i - 1] == c[j - 1] ? 0 : 1)});
-        diag = up;
-      }
-    }
-    if (row[c.size()] < best_d) {
-      best_d = row[c.size()];
-      best = c;
+  std::size_t best_distance = static_cast<std::size_t>(-1);
+  for (const auto &choice : choices) {
+    const std::size_t distance = config::edit_distance(word, choice);
+    if (distance < best_distance) {
+      best_distance = distance;
+      best = choice;
     }
   }
   return best;

@@ -1,5 +1,7 @@
 #pragma once
 /// Plain options of a linear solve (the case-file schema wraps this struct).
+#include "vtank/core/config/schema.hpp"
+
 #include <map>
 #include <string>
 #include <vector>
@@ -12,9 +14,14 @@ namespace vtank::linalg {
 /// with x̄ the mean of the current x (OpenFOAM lduMatrix::normFactor). A solve stops when
 /// r < tolerance, or r < rel_tol · r_initial, after at least min_iter iterations.
 ///
-/// TOML snippet (schema by the lead):
-///   [solvers.p]  solver = "cg"        preconditioner = "boomeramg"  tolerance = 1e-7  rel_tol =
-///   0.01 [solvers.U]  solver = "bicgstab"  preconditioner = "bjacobi_ilu" tolerance = 1e-8
+/// In a case file (keys declared by solver_options_schema()):
+/// ```toml
+/// [solvers.p]
+/// solver = "cg"
+/// preconditioner = "boomeramg"
+/// tolerance = 1e-7
+/// rel_tol = 0.01
+/// ```
 struct SolverOptions {
   std::string solver = "cg"; ///< cg | bicgstab | gmres | direct
   std::string preconditioner =
@@ -39,6 +46,9 @@ struct SolverOptions {
   static SolverOptions symmetric_default();
   static SolverOptions asymmetric_default();
 };
+
+/// The declared case-file keys of SolverOptions (defaults: CG + BoomerAMG, 1e-6).
+const config::Schema<SolverOptions> &solver_options_schema();
 
 /// The nearest of `choices` to `word` by edit distance (for "did you mean" messages).
 std::string nearest_name(const std::string &word, const std::vector<std::string> &choices);

@@ -1,0 +1,49 @@
+#include "vtank/linalg/solver_options.hpp"
+
+namespace vtank::linalg {
+
+const config::Schema<SolverOptions> &solver_options_schema() {
+  static const config::Schema<SolverOptions> schema = [] {
+    using O = SolverOptions;
+    config::Schema<O> s("linear solver", "Krylov method, preconditioner and stopping rule of one "
+                                         "equation's linear solves (PETSc KSP; residual "
+                                         "normalised as in OpenFOAM)");
+    s.text("solver", &O::solver)
+        .one_of(O::solver_names())
+        .defaults("cg")
+        .doc("Krylov method (direct = LU)");
+    s.text("preconditioner", &O::preconditioner)
+        .one_of(O::preconditioner_names())
+        .defaults("boomeramg")
+        .doc("preconditioner (boomeramg = hypre algebraic multigrid)");
+    s.number("tolerance", &O::tolerance)
+        .non_negative()
+        .defaults(1e-6)
+        .doc("bound on the normalised residual");
+    s.number("rel_tol", &O::rel_tol)
+        .range(0.0, 1.0)
+        .defaults(0.0)
+        .doc("bound relative to the initial residual, 0 = off");
+    s.integer("max_iter", &O::max_iter).at_least(1).defaults(1000).doc("iteration cap");
+    s.integer("min_iter", &O::min_iter).non_negative().defaults(0).doc("iterations always done");
+    s.integer("gmres_restart", &O::gmres_restart).at_least(1).defaults(30).doc("GMRES restart");
+    s.boolean("reuse_preconditioner", &O::reuse_preconditioner)
+        .defaults(false)
+        .doc("keep the preconditioner when the matrix changes");
+    s.check([](const O &o, const config::Table &table) {
+      if (o.tolerance == 0.0 && o.rel_tol == 0.0) {
+        table.fail("tolerance", "tolerance and rel_tol are both 0: the solve could never stop");
+      }
+      if (o.rel_tol >= 1.0) {
+        table.fail("rel_tol", "value must be < 1");
+      }
+      if (o.min_iter > o.max_iter) {
+        table.fail("min_iter", "must not exceed max_iter");
+      }
+    });
+    return s;
+  }();
+  return schema;
+}
+
+} // namespace vtank::linalg

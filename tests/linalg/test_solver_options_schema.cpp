@@ -1,0 +1,46 @@
+// Linear-solver options read from a case file through the declared schema.
+#include "vtank/core/config/document.hpp"
+#include "vtank/linalg/solver_options.hpp"
+
+#include <gtest/gtest.h>
+
+namespace vtank::linalg {
+namespace {
+
+std::string error_of(const std::string &text) {
+  try {
+    const auto doc = config::Document::parse_string(text, "case.toml");
+    (void)solver_options_schema().parse(doc.root().table("solvers").table("p"));
+  } catch (const InputError &error) {
+    return error.what();
+  }
+  return "no error";
+}
+
+TEST(SolverOptionsSchema, ReadsTableAndFillsDefaults) {
+  const auto doc = config::Document::parse_string(
+      "[solvers.p]\nsolver = \"gmres\"\npreconditioner = \"gamg\"\nrel_tol = 0.01\n", "case.toml");
+  const SolverOptions o = solver_options_schema().parse(doc.root().table("solvers").table("p"));
+  EXPECT_EQ(o.solver, "gmres");
+  EXPECT_EQ(o.preconditioner, "gamg");
+  EXPECT_DOUBLE_EQ(o.rel_tol, 0.01);
+  EXPECT_DOUBLE_EQ(o.tolerance, 1e-6);
+  EXPECT_EQ(o.max_iter, 1000);
+  EXPECT_NO_THROW(o.validate("solvers.p"));
+}
+
+TEST(SolverOptionsSchema, BadValuesNameFileLineAndKey) {
+  EXPECT_EQ(error_of("[solvers.p]\npreconditioner = \"jacoby\"\n"),
+            "case.toml:2: solvers.p.preconditioner: value 'jacoby' is not allowed; allowed values: "
+            "boomeramg, gamg, bjacobi_ilu, ilu, jacobi, none, did you mean 'jacobi'?");
+  EXPECT_EQ(error_of("[solvers.p]\ntolerence = 1e-8\n"),
+            "case.toml:2: solvers.p.tolerence: unknown key 'tolerence', did you mean 'tolerance'?");
+  EXPECT_EQ(error_of("[solvers.p]\ntolerance = 0\nrel_tol = 0\n"),
+            "case.toml:2: solvers.p.tolerance: tolerance and rel_tol are both 0: the solve could "
+            "never stop");
+  EXPECT_EQ(error_of("[solvers.p]\nmax_iter = 0\n"),
+            "case.toml:2: solvers.p.max_iter: value 0 is out of range, must be >= 1");
+}
+
+} // namespace
+} // namespace vtank::linalg
