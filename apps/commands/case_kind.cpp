@@ -3,6 +3,9 @@
 #include "vtank/core/log.hpp"
 #include "vtank/maneuver/case.hpp"
 #include "vtank/maneuver/models.hpp"
+#if VTANK_HAS_LINALG
+#include "vtank/linalg/solver_options.hpp"
+#endif
 
 #include <fmt/format.h>
 
@@ -49,25 +52,28 @@ const CaseKind &maneuver_case_kind() {
 
 const std::map<std::string, DocTopic> &doc_topics() {
   static const std::map<std::string, DocTopic> topics = {
-      {"case",
-       {"system-based case files: [[maneuvers]], [simulation], [output], [scaling], [ship]",
-        [](std::ostream &out) { maneuver::write_case_reference(out); }}},
-      {"maneuvers",
-       {"maneuver types and their keys ([[maneuvers]] type = ...)",
-        [](std::ostream &out) { maneuver::maneuver_types().write_markdown(out, "maneuvers", 2); }}},
-      {"hull",
-       {"hull force models ([ship.hull] type = ...)",
-        [](std::ostream &out) { maneuver::hull_models().write_markdown(out, "ship.hull", 2); }}},
-      {"propeller",
-       {"propeller open-water models ([ship.propellers.open_water] type = ...)",
-        [](std::ostream &out) {
-          maneuver::open_water_models().write_markdown(out, "ship.propellers[].open_water", 2);
-        }}},
-      {"rudder",
-       {"rudder models ([[ship.rudders]] type = ...)",
-        [](std::ostream &out) {
-          maneuver::rudder_models().write_markdown(out, "ship.rudders", 2);
-        }}},
+#if VTANK_HAS_LINALG
+    {"linear-solver",
+     {"linear solver options of one equation ([solvers.<field>], CFD)",
+      [](std::ostream &out) { linalg::solver_options_schema().write_markdown(out, "solvers.p"); }}},
+#endif
+    {"case",
+     {"system-based case files: [[maneuvers]], [simulation], [output], [scaling], [ship]",
+      [](std::ostream &out) { maneuver::write_case_reference(out); }}},
+    {"maneuvers",
+     {"maneuver types and their keys ([[maneuvers]] type = ...)",
+      [](std::ostream &out) { maneuver::maneuver_types().write_markdown(out, "maneuvers", 2); }}},
+    {"hull",
+     {"hull force models ([ship.hull] type = ...)",
+      [](std::ostream &out) { maneuver::hull_models().write_markdown(out, "ship.hull", 2); }}},
+    {"propeller",
+     {"propeller open-water models ([ship.propellers.open_water] type = ...)",
+      [](std::ostream &out) {
+        maneuver::open_water_models().write_markdown(out, "ship.propellers[].open_water", 2);
+      }}},
+    {"rudder",
+     {"rudder models ([[ship.rudders]] type = ...)",
+      [](std::ostream &out) { maneuver::rudder_models().write_markdown(out, "ship.rudders", 2); }}},
   };
   return topics;
 }
