@@ -66,6 +66,8 @@ class CommandLine(unittest.TestCase):
         self.assertIn("format_version", result.stdout)
 
     def test_committed_reference_docs_are_current(self):
+        if "linear-solver" not in vtank("doc", "list").stdout:
+            self.skipTest("built without the CFD layers: the reference covers them")
         reference = SOURCE / "docs" / "reference" / "case-reference.md"
         result = vtank("doc")
         self.assertEqual(result.returncode, 0, result.stderr)
