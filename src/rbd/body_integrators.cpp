@@ -37,13 +37,21 @@ void BodyRk4::step(double h) {
   if (!(h > 0.0))
     throw std::invalid_argument("BodyRk4::step: h must be positive");
   rhs_.base = state_.pose;
-  const ChartState xi0 = chart_origin(w_);
   const ChartState &k1 = f_start_;
-  ChartState k2, k3, k4;
-  rhs_(t_ + 0.5 * h, xi0 + (0.5 * h) * k1, k2);
-  rhs_(t_ + 0.5 * h, xi0 + (0.5 * h) * k2, k3);
-  rhs_(t_ + h, xi0 + h * k3, k4);
-  const ChartState xi1 = xi0 + (h / 6.0) * (k1 + 2.0 * (k2 + k3) + k4);
+  ChartState k2, k3, k4, xi;
+  // Stage points xi0 + c k with xi0 = (0, 0, w_), built without the zero half.
+  const auto stage = [this, &xi](double c, const ChartState &k) -> const ChartState & {
+    xi.head<6>() = c * k.head<6>();
+    xi.tail<6>() = w_ + c * k.tail<6>();
+    return xi;
+  };
+  rhs_(t_ + 0.5 * h, stage(0.5 * h, k1), k2);
+  rhs_(t_ + 0.5 * h, stage(0.5 * h, k2), k3);
+  rhs_(t_ + h, stage(h, k3), k4);
+  ChartState xi1;
+  xi1.head<6>() = (h / 6.0) * (k1.head<6>() + 2.0 * (k2.head<6>() + k3.head<6>()) + k4.head<6>());
+  xi1.tail<6>() =
+      w_ + (h / 6.0) * (k1.tail<6>() + 2.0 * (k2.tail<6>() + k3.tail<6>()) + k4.tail<6>());
   f_step_start_ = k1;
   previous_ = state_;
   w_previous_ = w_;

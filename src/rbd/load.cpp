@@ -32,15 +32,20 @@ LoadJacobian numerical_jacobian(const Load &load, double t, const BodyState &sta
 Load &LoadSet::add(std::unique_ptr<Load> load) {
   if (!load)
     throw InputError("LoadSet::add: null load");
+  double f = 0.0;
+  Vec3 point = Vec3::Zero();
+  if (load->constant_vertical_force(f, point)) {
+    has_vertical_ = true;
+    vertical_force_ += f;
+    vertical_moment_arm_ += f * point;
+  } else if (const Mat6 *d = load->constant_linear_damping()) {
+    has_damping_ = true;
+    damping_ += *d;
+  } else {
+    general_.push_back(load.get());
+  }
   loads_.push_back(std::move(load));
   return *loads_.back();
-}
-
-Vec6 LoadSet::total(double t, const BodyState &state) const {
-  Vec6 tau = Vec6::Zero();
-  for (const auto &load : loads_)
-    load->accumulate(t, state, tau);
-  return tau;
 }
 
 } // namespace vtank::rbd

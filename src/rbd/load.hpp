@@ -69,21 +69,63 @@ public:
   virtual void accumulate(double t, const BodyState &state, Vec6 &tau) const {
     tau += generalized_force(wrench(t, state), state.pose);
   }
+  /// True when the load is a constant force f [N] along earth +Z through the body point
+  /// `point` (body axes relative to O [m]) for every t and state; LoadSet then sums such loads
+  /// into one force and one moment arm instead of calling accumulate().
+  [[nodiscard]] virtual bool constant_vertical_force(double &f, Vec3 &point) const {
+    (void)f;
+    (void)point;
+    return false;
+  }
+  /// Non-null when the load is tau = -D nu with a constant D (body axes at O) for every t and
+  /// state; LoadSet then sums such matrices and applies them once.
+  [[nodiscard]] virtual const Mat6 *constant_linear_damping() const { return nullptr; }
 };
+
+/// Body components of the earth unit vector Z: the third row of T (body -> earth) for a unit
+/// quaternion q, without forming the rotation.
+inline Vec3 earth_z_in_body(const Quat &q) {
+  return Vec3(2.0 * (q.x() * q.z() - q.w() * q.y()), 2.0 * (q.y() * q.z() + q.w() * q.x()),
+              1.0 - 2.0 * (q.x() * q.x() + q.y() * q.y()));
+}
 
 /// Jacobian of a load by central differences on the manifold (step 1e-7 relative).
 LoadJacobian numerical_jacobian(const Load &load, double t, const BodyState &state);
 
-/// A set of loads owned by a body; their generalized forces add.
+/// A set of loads owned by a body; their generalized forces add. Loads that declare
+/// themselves constant vertical forces or constant linear damping are summed once at add()
+/// (sum f_i z_b and (sum f_i c_i) x z_b; -(sum D_i) nu), so the per-evaluation cost does not
+/// grow with them and needs no virtual call; the others are called in the order added.
 class LoadSet {
 public:
   Load &add(std::unique_ptr<Load> load);
-  [[nodiscard]] Vec6 total(double t, const BodyState &state) const;
+  [[nodiscard]] Vec6 total(double t, const BodyState &state) const {
+    Vec6 tau = Vec6::Zero();
+    accumulate(t, state, tau);
+    return tau;
+  }
+  /// Adds the generalized force of all loads (body axes at O) to tau.
+  void accumulate(double t, const BodyState &state, Vec6 &tau) const {
+    if (has_vertical_) {
+      const Vec3 z = earth_z_in_body(state.pose.orientation);
+      tau.head<3>() += vertical_force_ * z;
+      tau.tail<3>() += vertical_moment_arm_.cross(z);
+    }
+    if (has_damping_)
+      tau.noalias() -= damping_ * state.velocity;
+    for (const Load *load : general_)
+      load->accumulate(t, state, tau);
+  }
   [[nodiscard]] std::size_t size() const { return loads_.size(); }
   [[nodiscard]] const Load &operator[](std::size_t i) const { return *loads_[i]; }
 
 private:
   std::vector<std::unique_ptr<Load>> loads_;
+  std::vector<const Load *> general_; // loads without a summed form
+  bool has_vertical_ = false, has_damping_ = false;
+  double vertical_force_ = 0.0;             // sum f_i [N]
+  Vec3 vertical_moment_arm_ = Vec3::Zero(); // sum f_i c_i [N m]
+  Mat6 damping_ = Mat6::Zero();             // sum D_i
 };
 
 } // namespace vtank::rbd

@@ -33,16 +33,6 @@ Vec6 MassProperties::coriolis(const Vec6 &nu) const {
   return kirchhoff_coriolis(nu, matrix() * nu, rigid_body_matrix() * nu, munk_moment);
 }
 
-Vec6 kirchhoff_coriolis(const Vec6 &nu, const Vec6 &momentum, const Vec6 &rigid_momentum,
-                        bool munk_moment) {
-  const Vec3 v = nu.head<3>(), w = nu.tail<3>();
-  const Vec3 p = momentum.head<3>(), h = momentum.tail<3>();
-  Vec6 n;
-  n.head<3>() = w.cross(p);
-  n.tail<3>() = w.cross(h) + v.cross(munk_moment ? p : Vec3(rigid_momentum.head<3>()));
-  return n;
-}
-
 double MassProperties::kinetic_energy(const Vec6 &nu) const { return 0.5 * nu.dot(matrix() * nu); }
 
 void MassProperties::validate() const {

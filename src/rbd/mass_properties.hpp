@@ -39,7 +39,15 @@ struct MassProperties {
 };
 
 /// N(nu) from the momenta (P, H) = M nu and the rigid-body momenta M_RB nu (see coriolis()).
-Vec6 kirchhoff_coriolis(const Vec6 &nu, const Vec6 &momentum, const Vec6 &rigid_momentum,
-                        bool munk_moment);
+/// Inline: it sits on the per-stage path of the body integrators.
+inline Vec6 kirchhoff_coriolis(const Vec6 &nu, const Vec6 &momentum, const Vec6 &rigid_momentum,
+                               bool munk_moment) {
+  const Vec3 v = nu.head<3>(), w = nu.tail<3>();
+  const Vec3 p = momentum.head<3>(), h = momentum.tail<3>();
+  Vec6 n;
+  n.head<3>() = w.cross(p);
+  n.tail<3>() = w.cross(h) + v.cross(munk_moment ? p : Vec3(rigid_momentum.head<3>()));
+  return n;
+}
 
 } // namespace vtank::rbd

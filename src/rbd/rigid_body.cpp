@@ -72,11 +72,17 @@ void RigidBody::rates(double t, const Pose &pose, const Vec6 &w, const Vec6 &ext
   velocity = w;
   Vec6 tau = external;
   const BodyState state{pose, w};
-  for (std::size_t i = 0; i < loads_.size(); ++i)
-    loads_[i].accumulate(t, state, tau);
-  const Vec6 momentum = m_ * w;
-  tau -= kirchhoff_coriolis(w, momentum, mass_.munk_moment ? momentum : Vec6(m_rb_ * w),
-                            mass_.munk_moment);
+  loads_.accumulate(t, state, tau);
+  // tau - N(nu) (kirchhoff_coriolis written out on 3-vectors: no 6-vector temporaries).
+  Vec6 momentum;
+  momentum.noalias() = m_ * w;
+  const Vec3 v = w.head<3>(), omega = w.tail<3>();
+  const Vec3 p = momentum.head<3>(), h = momentum.tail<3>();
+  Vec3 p_moment = p;
+  if (!mass_.munk_moment)
+    p_moment.noalias() = m_rb_.topRows<3>() * w;
+  tau.head<3>() -= omega.cross(p);
+  tau.tail<3>() -= omega.cross(h) + v.cross(p_moment);
   quasi_acceleration.noalias() = m_inverse_ * tau;
 }
 

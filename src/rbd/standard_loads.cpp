@@ -9,13 +9,6 @@
 namespace vtank::rbd {
 namespace {
 
-// Body components of the earth unit vector Z: the third row of T (body -> earth) for a unit
-// quaternion, without forming the rotation.
-Vec3 earth_z_in_body(const Quat &q) {
-  return Vec3(2.0 * (q.x() * q.z() - q.w() * q.y()), 2.0 * (q.y() * q.z() + q.w() * q.x()),
-              1.0 - 2.0 * (q.x() * q.x() + q.y() * q.y()));
-}
-
 // Generalized force of a constant earth-vertical force f Z through a body point c: the force
 // in body axes is f z_b with z_b = T^T Z; rotating the body by theta (body axes) changes it by
 // f z_b x theta, so d(force)/d(theta) = f [z_b]x and d(moment)/d(theta) = [c]x f [z_b]x.

@@ -18,6 +18,11 @@ public:
   [[nodiscard]] std::optional<LoadJacobian> jacobian(double t,
                                                      const BodyState &state) const override;
   void accumulate(double t, const BodyState &state, Vec6 &tau) const override;
+  [[nodiscard]] bool constant_vertical_force(double &f, Vec3 &point) const override {
+    f = -weight_;
+    point = cg_;
+    return true;
+  }
 
 private:
   double weight_;
@@ -35,6 +40,11 @@ public:
   [[nodiscard]] std::optional<LoadJacobian> jacobian(double t,
                                                      const BodyState &state) const override;
   void accumulate(double t, const BodyState &state, Vec6 &tau) const override;
+  [[nodiscard]] bool constant_vertical_force(double &f, Vec3 &point) const override {
+    f = force_;
+    point = centre_;
+    return true;
+  }
 
 private:
   double force_;
@@ -66,6 +76,7 @@ public:
                                                      const BodyState &state) const override;
   [[nodiscard]] std::string name() const override { return "linear_damping"; }
   void accumulate(double t, const BodyState &state, Vec6 &tau) const override;
+  [[nodiscard]] const Mat6 *constant_linear_damping() const override { return &d_; }
 
 private:
   Mat6 d_;

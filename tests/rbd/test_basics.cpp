@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <memory>
+#include <vector>
 
 namespace vtank::rbd {
 namespace {
@@ -124,6 +125,45 @@ TEST(Load, GravityAndBuoyancyGiveTheRightingMoment) {
   const Vec6 tau = body.loads().total(0.0, s);
   EXPECT_NEAR(tau(3), -w * bg * std::sin(phi), 1e-9);
   EXPECT_NEAR(tau.head<3>().norm(), 0.0, 1e-9);
+}
+
+TEST(Load, SummedLoadsMatchTheirWrenches) {
+  // LoadSet sums constant vertical forces and linear damping at add(); the total must equal
+  // the sum of generalized_force(wrench()) of every load, with general loads mixed in.
+  Mat6 d = Mat6::Zero();
+  d.diagonal() << 100.0, 800.0, 800.0, 50.0, 900.0, 900.0;
+  d(0, 4) = d(4, 0) = 30.0;
+  std::vector<std::unique_ptr<Load>> loads;
+  loads.push_back(std::make_unique<Gravity>(1000.0, Vec3(0.1, 0.0, -0.05)));
+  loads.push_back(std::make_unique<FunctionLoad>("push", [](double t, const BodyState &) {
+    return Wrench{Vec3(10.0 * t, 2.0, -3.0), Vec3(0.5, 0.0, 1.0), Vec3(1.0, 2.0, 0.5),
+                  Frame::earth};
+  }));
+  loads.push_back(std::make_unique<Buoyancy>(1.0, Vec3(0.1, 0.02, 0.1)));
+  loads.push_back(std::make_unique<LinearDamping>(d));
+  loads.push_back(std::make_unique<LinearDamping>(0.5 * d));
+  loads.push_back(std::make_unique<HydrostaticRestoring>(Mat3::Identity() * 1e4, -0.2));
+  BodyState s;
+  s.pose.position = Vec3(3.0, -1.0, 0.4);
+  s.pose.orientation = quaternion_from_euler({0.3, -0.2, 1.1});
+  s.velocity << 2.0, 0.1, -0.05, 0.02, 0.03, 0.1;
+  Vec6 expected = Vec6::Zero();
+  double scale = 0.0;
+  for (const auto &load : loads) {
+    const Vec6 tau = generalized_force(load->wrench(0.7, s), s.pose);
+    expected += tau;
+    scale += tau.norm();
+  }
+  LoadSet set;
+  for (auto &load : loads)
+    set.add(std::move(load));
+  ASSERT_EQ(set.size(), 6U);
+  EXPECT_EQ(set[1].name(), "push");
+  EXPECT_GT(scale, 1e4);
+  EXPECT_LT((set.total(0.7, s) - expected).norm(), 1e-14 * scale);
+  Vec6 accumulated = Vec6::Ones();
+  set.accumulate(0.7, s, accumulated);
+  EXPECT_LT((accumulated - Vec6::Ones() - expected).norm(), 1e-14 * scale);
 }
 
 TEST(Mmg, ConversionsAreInvolutionsAndConsistent) {
