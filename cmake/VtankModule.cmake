@@ -48,11 +48,27 @@ function(vtank_add_layer layer)
   add_library(vtank::${layer} ALIAS ${target})
 endfunction()
 
-# vtank_add_test(<name> SOURCES ... LIBS ... [LABELS ...] [WORKING_DIRECTORY dir])
+# Environment of tests whose executables initialise MPI/PETSc, in sanitizer builds: Open MPI and
+# PETSc keep start-up allocations in plugins unloaded at finalize, which LeakSanitizer reports
+# and no suppression can name, so leak checking is off there (ASan/UBSan stay on).
+set(VTANK_MPI_TEST_ENVIRONMENT "")
+if(VTANK_SANITIZE)
+  set(VTANK_MPI_TEST_ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+endif()
+
+# vtank_add_test(<name> SOURCES ... LIBS ... [LABELS ...] [WORKING_DIRECTORY dir] [USES_MPI])
 # A GoogleTest executable; every test case becomes a ctest test carrying the labels
 # (default label: unit). Use the label `long` for validation runs outside the default suite.
+# USES_MPI (implied by linking the PETSc layers linalg/fv) applies VTANK_MPI_TEST_ENVIRONMENT.
 function(vtank_add_test name)
-  cmake_parse_arguments(ARG "" "WORKING_DIRECTORY" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "USES_MPI" "WORKING_DIRECTORY" "SOURCES;LIBS;LABELS" ${ARGN})
+  if(ARG_LIBS MATCHES "vtank::(linalg|fv)")
+    set(ARG_USES_MPI TRUE)
+  endif()
+  set(environment "")
+  if(ARG_USES_MPI)
+    set(environment "${VTANK_MPI_TEST_ENVIRONMENT}")
+  endif()
   if(NOT ARG_LABELS)
     set(ARG_LABELS unit)
   endif()
@@ -67,5 +83,5 @@ function(vtank_add_test name)
     VTANK_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST
     WORKING_DIRECTORY ${ARG_WORKING_DIRECTORY}
-    PROPERTIES LABELS "${ARG_LABELS}")
+    PROPERTIES LABELS "${ARG_LABELS}" ENVIRONMENT "${environment}")
 endfunction()

@@ -3,13 +3,6 @@ vtank_add_test(io_tests SOURCES ${io_test_sources} LIBS vtank::io)
 
 # Parallel output and restart under mpiexec (2 and 4 ranks); uses the MPI-aware test main.
 find_package(MPI REQUIRED COMPONENTS CXX)
-# Open MPI never frees its start-up allocations (some in unloaded plugins, which suppressions
-# cannot name): no leak checking in executables that initialise MPI. The serial test
-# executables keep full leak checking.
-set(mpi_test_env "")
-if(VTANK_SANITIZE)
-  set(mpi_test_env "ASAN_OPTIONS=detect_leaks=0")
-endif()
 add_executable(io_mpi_tests mpi_io_tests.cpp ${CMAKE_SOURCE_DIR}/tests/par/mpi_main.cpp)
 vtank_target_flags(io_mpi_tests)
 target_link_libraries(io_mpi_tests PRIVATE vtank::io GTest::gtest GTest::gmock)
@@ -18,5 +11,5 @@ foreach(ranks 1 2 4)
     COMMAND ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe ${MPIEXEC_NUMPROC_FLAG}
             ${ranks} $<TARGET_FILE:io_mpi_tests>)
   set_tests_properties(io.mpi_${ranks}_ranks PROPERTIES LABELS unit PROCESSORS ${ranks}
-    TIMEOUT 120 ENVIRONMENT "${mpi_test_env}")
+    TIMEOUT 120 ENVIRONMENT "${VTANK_MPI_TEST_ENVIRONMENT}")
 endforeach()

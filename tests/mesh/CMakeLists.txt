@@ -3,13 +3,6 @@ vtank_add_test(mesh_tests SOURCES ${mesh_test_sources} LIBS vtank::mesh)
 
 # Decomposition tests under mpiexec on 1, 2 and 4 ranks (MPI-aware main from tests/par).
 find_package(MPI REQUIRED COMPONENTS CXX)
-# Open MPI never frees its start-up allocations (some in unloaded plugins, which suppressions
-# cannot name): no leak checking in executables that initialise MPI. The serial test
-# executables keep full leak checking.
-set(mpi_test_env "")
-if(VTANK_SANITIZE)
-  set(mpi_test_env "ASAN_OPTIONS=detect_leaks=0")
-endif()
 add_executable(mesh_mpi_tests mpi_decomposition.cpp ${CMAKE_SOURCE_DIR}/tests/par/mpi_main.cpp)
 vtank_target_flags(mesh_mpi_tests)
 target_link_libraries(mesh_mpi_tests PRIVATE vtank::mesh GTest::gtest GTest::gmock)
@@ -19,5 +12,5 @@ foreach(ranks 1 2 4)
     COMMAND ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe ${MPIEXEC_NUMPROC_FLAG}
             ${ranks} $<TARGET_FILE:mesh_mpi_tests>)
   set_tests_properties(mesh.decomposition_${ranks}_ranks PROPERTIES LABELS unit
-    PROCESSORS ${ranks} TIMEOUT 180 ENVIRONMENT "${mpi_test_env}")
+    PROCESSORS ${ranks} TIMEOUT 180 ENVIRONMENT "${VTANK_MPI_TEST_ENVIRONMENT}")
 endforeach()

@@ -1,23 +1,16 @@
 # Parallel tests: a GoogleTest executable with an MPI-aware main, run serially (discovered cases,
 # label unit) and under mpiexec on 2 and 4 ranks (one ctest test each).
 find_package(MPI REQUIRED COMPONENTS CXX)
-# Open MPI never frees its start-up allocations (some in unloaded plugins, which suppressions
-# cannot name): no leak checking in executables that initialise MPI. The serial test
-# executables keep full leak checking.
-set(mpi_test_env "")
-if(VTANK_SANITIZE)
-  set(mpi_test_env "ASAN_OPTIONS=detect_leaks=0")
-endif()
 file(GLOB par_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 add_executable(par_tests ${par_test_sources} mpi_main.cpp)
 vtank_target_flags(par_tests)
 target_link_libraries(par_tests PRIVATE vtank::par GTest::gtest GTest::gmock)
 gtest_discover_tests(par_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS unit
-  ENVIRONMENT "${mpi_test_env}")
+  ENVIRONMENT "${VTANK_MPI_TEST_ENVIRONMENT}")
 foreach(ranks 2 4)
   add_test(NAME par.mpi_${ranks}_ranks
     COMMAND ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe ${MPIEXEC_NUMPROC_FLAG}
             ${ranks} $<TARGET_FILE:par_tests>)
   set_tests_properties(par.mpi_${ranks}_ranks PROPERTIES LABELS unit PROCESSORS ${ranks}
-    TIMEOUT 120 ENVIRONMENT "${mpi_test_env}")
+    TIMEOUT 120 ENVIRONMENT "${VTANK_MPI_TEST_ENVIRONMENT}")
 endforeach()
