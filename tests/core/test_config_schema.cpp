@@ -271,3 +271,49 @@ TEST(Registry, ModelKeysAreValidatedAgainstTheModelSchema) {
 
 } // namespace
 } // namespace vtank::config
+
+namespace vtank::config {
+namespace {
+
+struct Leg {
+  double duration = 0;
+};
+struct Plan {
+  std::vector<Leg> legs;
+};
+
+Schema<Plan> plan_schema() {
+  Schema<Leg> leg("leg", "One leg");
+  leg.number("duration_s", &Leg::duration).unit("s").positive().doc("Duration");
+  Schema<Plan> s("plan", "Legs");
+  s.tables("legs", &Plan::legs, leg);
+  return s;
+}
+
+TEST(ConfigSchema, ArraysOfTablesParseWithIndexedKeyPaths) {
+  const auto doc =
+      Document::parse_string("[[legs]]\nduration_s = 2\n[[legs]]\nduration_s = 3\n", "plan.toml");
+  toml::table resolved;
+  const Plan plan = plan_schema().parse(doc.root(), &resolved);
+  ASSERT_EQ(plan.legs.size(), 2U);
+  EXPECT_DOUBLE_EQ(plan.legs[1].duration, 3.0);
+  EXPECT_EQ(resolved["legs"][1]["duration_s"].value<double>(), 3.0);
+  try {
+    plan_schema().parse(
+        Document::parse_string("[[legs]]\nduration_s = 2\n[[legs]]\nduration_s = -1\n", "p.toml")
+            .root());
+    FAIL();
+  } catch (const InputError &error) {
+    EXPECT_EQ(std::string(error.what()),
+              "p.toml:4: legs[1].duration_s: value -1 s is out of range, must be > 0 s");
+  }
+  try {
+    plan_schema().parse(Document::parse_string("legs = [1, 2]\n", "p.toml").root());
+    FAIL();
+  } catch (const InputError &error) {
+    EXPECT_EQ(std::string(error.what()), "p.toml:1: legs[0]: expected a table, got an integer");
+  }
+}
+
+} // namespace
+} // namespace vtank::config

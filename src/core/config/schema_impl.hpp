@@ -49,6 +49,33 @@ inline std::string escape_cell(std::string text) {
   return out;
 }
 
+/// Walks the array of tables at `key`: calls parse_element(element table, resolved element or
+/// nullptr) for each and stores the resolved array. InputError for a non-array or non-table.
+template <class ParseElement>
+void parse_array_of_tables(const Table &table, const std::string &key, toml::table *resolved,
+                           ParseElement parse_element) {
+  const toml::node &node = *table.get(key);
+  const auto *array = node.as_array();
+  if (array == nullptr) {
+    table.fail(key, "expected an array of tables ([[" + key + "]]), got " + describe_type(node));
+  }
+  toml::array resolved_array;
+  for (std::size_t i = 0; i < array->size(); ++i) {
+    const toml::node &element = (*array)[i];
+    const std::string path = table.child_path(key) + "[" + std::to_string(i) + "]";
+    if (!element.is_table()) {
+      throw InputError(table.location_of(element, path),
+                       "expected a table, got " + describe_type(element));
+    }
+    toml::table element_resolved;
+    parse_element(table.wrap(*element.as_table(), path), resolved ? &element_resolved : nullptr);
+    resolved_array.push_back(std::move(element_resolved));
+  }
+  if (resolved) {
+    resolved->insert_or_assign(key, std::move(resolved_array));
+  }
+}
+
 } // namespace detail
 
 template <class T> Field<T> &Schema<T>::add(std::string key, FieldKind kind, std::string type) {
@@ -253,30 +280,11 @@ Field<T> &Schema<T>::tables(std::string key, std::vector<S> T::*member, Schema<S
   field.required_ = false;
   field.parse_ = [member, sub](const Field<T> &f, const Table &table, T &out,
                                toml::table *resolved) {
-    const toml::node &node = *table.get(f.key());
-    const auto *array = node.as_array();
-    if (array == nullptr) {
-      table.fail(f.key(),
-                 "expected an array of tables ([[" + f.key() + "]]), got " + describe_type(node));
-    }
-    toml::array resolved_array;
     (out.*member).clear();
-    for (std::size_t i = 0; i < array->size(); ++i) {
-      const toml::node &element = (*array)[i];
-      const std::string path = table.child_path(f.key()) + "[" + std::to_string(i) + "]";
-      if (!element.is_table()) {
-        throw InputError(table.location_of(element, path),
-                         "expected a table, got " + describe_type(element));
-      }
-      toml::table element_resolved;
-      (out.*member)
-          .push_back(sub.parse(table.wrap(*element.as_table(), path),
-                               resolved ? &element_resolved : nullptr));
-      resolved_array.push_back(std::move(element_resolved));
-    }
-    if (resolved) {
-      resolved->insert_or_assign(f.key(), std::move(resolved_array));
-    }
+    detail::parse_array_of_tables(table, f.key(), resolved,
+                                  [&](const Table &element, toml::table *element_resolved) {
+                                    (out.*member).push_back(sub.parse(element, element_resolved));
+                                  });
   };
   field.absent_ = [member](const Field<T> &, const Table &, T &out, toml::table *) {
     (out.*member).clear();
@@ -320,30 +328,11 @@ Field<T> &Schema<T>::models(std::string key, std::vector<std::shared_ptr<Base>> 
   const R *reg = &registry;
   field.parse_ = [member, reg](const Field<T> &f, const Table &table, T &out,
                                toml::table *resolved) {
-    const toml::node &node = *table.get(f.key());
-    const auto *array = node.as_array();
-    if (array == nullptr) {
-      table.fail(f.key(),
-                 "expected an array of tables ([[" + f.key() + "]]), got " + describe_type(node));
-    }
-    toml::array resolved_array;
     (out.*member).clear();
-    for (std::size_t i = 0; i < array->size(); ++i) {
-      const toml::node &element = (*array)[i];
-      const std::string path = table.child_path(f.key()) + "[" + std::to_string(i) + "]";
-      if (!element.is_table()) {
-        throw InputError(table.location_of(element, path),
-                         "expected a table, got " + describe_type(element));
-      }
-      toml::table element_resolved;
-      (out.*member)
-          .push_back(reg->create(table.wrap(*element.as_table(), path),
-                                 resolved ? &element_resolved : nullptr));
-      resolved_array.push_back(std::move(element_resolved));
-    }
-    if (resolved) {
-      resolved->insert_or_assign(f.key(), std::move(resolved_array));
-    }
+    detail::parse_array_of_tables(table, f.key(), resolved,
+                                  [&](const Table &element, toml::table *element_resolved) {
+                                    (out.*member).push_back(reg->create(element, element_resolved));
+                                  });
   };
   field.absent_ = [member](const Field<T> &, const Table &, T &out, toml::table *) {
     (out.*member).clear();
