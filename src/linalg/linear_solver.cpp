@@ -2,6 +2,7 @@
 
 #include "vtank/core/error.hpp"
 #include "vtank/linalg/petsc_session.hpp"
+#include "vtank/linalg/smooth_solver.hpp"
 
 #include <petscksp.h>
 
@@ -154,7 +155,11 @@ struct LinearSolver::Impl {
   std::vector<PetscInt> block_map; // distributed: CSR entry -> block value position
   bool filled = false;
   bool serial = true;
+  int reuse_every = 0;      // SolverOptions::reuse_preconditioner
+  int changes_since_pc = 0; // changed matrices solved with the current preconditioner
+  bool pc_rebuilt = false;  // the last sync asked for a new preconditioner
   Convergence conv;
+  SmoothSolver smoother; // solver = "symgs": no PETSc objects at all
 
   ~Impl() { destroy(); }
   void destroy() {
@@ -283,8 +288,8 @@ struct LinearSolver::Impl {
     check(KSPSetInitialGuessNonzero(ksp, o.solver == "direct" ? PETSC_FALSE : PETSC_TRUE),
           "KSPSetInitialGuessNonzero");
     check(KSPSetConvergenceTest(ksp, normalised_test, &conv, nullptr), "KSPSetConvergenceTest");
-    check(KSPSetReusePreconditioner(ksp, o.reuse_preconditioner ? PETSC_TRUE : PETSC_FALSE),
-          "KSPSetReusePreconditioner");
+    reuse_every = o.reuse_preconditioner;
+    changes_since_pc = 0;
   }
 
   /// Serial: (re)wraps the values array of m in the AIJ matrix. True if a new
@@ -412,6 +417,13 @@ struct LinearSolver::Impl {
     } else {
       update_distributed(vals);
     }
+    // reuse_preconditioner = N: a new preconditioner on the first matrix and then on every N-th
+    // changed one; in between PETSc keeps the old set-up (KSPSetReusePreconditioner).
+    pc_rebuilt = !filled || reuse_every <= 1 || ++changes_since_pc >= reuse_every;
+    if (pc_rebuilt)
+      changes_since_pc = 0;
+    check(KSPSetReusePreconditioner(ksp, pc_rebuilt ? PETSC_FALSE : PETSC_TRUE),
+          "KSPSetReusePreconditioner");
     filled = true;
     last_fingerprint = fp;
     check(MatGetRowSum(a, rowsum), "MatGetRowSum");
@@ -433,7 +445,8 @@ std::string SolveReport::summary() const {
 LinearSolver::LinearSolver(SolverOptions options)
     : options_(std::move(options)), impl_(std::make_unique<Impl>()) {
   options_.validate();
-  PetscSession::ensure();
+  if (options_.solver != "symgs")
+    PetscSession::ensure();
 }
 
 LinearSolver::~LinearSolver() = default;
@@ -446,6 +459,8 @@ SolveReport LinearSolver::solve(const CsrMatrix &m, std::span<const double> b, s
   const auto n = static_cast<std::size_t>(m.n_rows());
   if (b.size() < n || x.size() < n)
     throw RunError("LinearSolver::solve: vector size mismatch");
+  if (options_.solver == "symgs")
+    return s.smoother.solve(m, b, x, options_, field);
   const auto t0 = std::chrono::steady_clock::now();
   if (s.pattern != m.shared_pattern())
     s.create(m.shared_pattern(), options_);
@@ -461,6 +476,7 @@ SolveReport LinearSolver::solve(const CsrMatrix &m, std::span<const double> b, s
   SolveReport rep;
   rep.field = std::string(field);
   rep.matrix_updated = updated;
+  rep.preconditioner_rebuilt = updated && s.pc_rebuilt;
   rep.method =
       options_.solver == "direct" ? "direct_lu" : options_.solver + "+" + options_.preconditioner;
   PetscScalar sum = 0.0;

@@ -25,6 +25,9 @@ struct SolveReport {
   /// the matrix equals the one of the previous solve (e.g. the second and third velocity
   /// component of one momentum matrix), which then shares that solve's set-up.
   bool matrix_updated = false;
+  /// A new preconditioner was set up for this solve (matrix_updated and not kept by
+  /// reuse_preconditioner).
+  bool preconditioner_rebuilt = false;
   /// One line as OpenFOAM prints it: "cg+boomeramg: Solving for p, Initial residual = ..".
   [[nodiscard]] std::string summary() const;
 };
@@ -32,7 +35,8 @@ struct SolveReport {
 /// A linear solver bound to one set of options; keeps its PETSc matrix, vectors and KSP between
 /// solves of matrices on the same pattern. Serial: the PETSc matrix wraps the CsrMatrix's own
 /// arrays (no copy); distributed: the values are copied. The preconditioner is rebuilt when the
-/// values differ from the last solve's (unless reuse_preconditioner). Collective over the
+/// values differ from the last solve's (every N-th change with reuse_preconditioner = N).
+/// solver = "symgs" runs SmoothSolver on the CsrMatrix instead (no PETSc). Collective over the
 /// pattern's communicator. A CsrMatrix must outlive its solves only, not the solver.
 class LinearSolver {
 public:

@@ -46,14 +46,6 @@ int parse_int(const std::string &text, const std::string &key) {
   return v;
 }
 
-bool parse_bool(const std::string &text, const std::string &key) {
-  if (text == "true")
-    return true;
-  if (text == "false")
-    return false;
-  throw InputError(SourceLocation{"", 0, key}, "expected true or false, got '" + text + "'");
-}
-
 } // namespace
 
 std::string nearest_name(const std::string &word, const std::vector<std::string> &choices) {
@@ -71,7 +63,7 @@ std::string nearest_name(const std::string &word, const std::vector<std::string>
 }
 
 const std::vector<std::string> &SolverOptions::solver_names() {
-  static const std::vector<std::string> names{"cg", "bicgstab", "gmres", "direct"};
+  static const std::vector<std::string> names{"cg", "bicgstab", "gmres", "direct", "symgs"};
   return names;
 }
 
@@ -99,13 +91,17 @@ void SolverOptions::validate(const std::string &key_path) const {
     bad("min_iter", "must be in [0, max_iter]");
   if (gmres_restart < 1)
     bad("gmres_restart", "must be >= 1");
+  if (n_sweeps < 1)
+    bad("n_sweeps", "must be >= 1");
+  if (reuse_preconditioner < 0)
+    bad("reuse_preconditioner", "must be >= 0");
 }
 
 SolverOptions SolverOptions::from_map(const std::map<std::string, std::string> &values,
                                       const std::string &key_path) {
   static const std::vector<std::string> keys{
-      "solver",   "preconditioner", "tolerance",     "rel_tol",
-      "max_iter", "min_iter",       "gmres_restart", "reuse_preconditioner"};
+      "solver",        "preconditioner",       "tolerance", "rel_tol", "max_iter", "min_iter",
+      "gmres_restart", "reuse_preconditioner", "n_sweeps"};
   SolverOptions o;
   for (const auto &[key, value] : values) {
     const std::string path = key_path + "." + key;
@@ -124,7 +120,9 @@ SolverOptions SolverOptions::from_map(const std::map<std::string, std::string> &
     else if (key == "gmres_restart")
       o.gmres_restart = parse_int(value, path);
     else if (key == "reuse_preconditioner")
-      o.reuse_preconditioner = parse_bool(value, path);
+      o.reuse_preconditioner = parse_int(value, path);
+    else if (key == "n_sweeps")
+      o.n_sweeps = parse_int(value, path);
     else {
       throw InputError(SourceLocation{"", 0, path},
                        "unknown solver option '" + key + "' (valid: " + join(keys) +

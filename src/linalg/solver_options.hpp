@@ -23,15 +23,22 @@ namespace vtank::linalg {
 /// rel_tol = 0.01
 /// ```
 struct SolverOptions {
-  std::string solver = "cg"; ///< cg | bicgstab | gmres | direct
+  /// cg | bicgstab | gmres | direct | symgs (symmetric Gauss–Seidel smoothing, no Krylov
+  /// method and no preconditioner: OpenFOAM's smoothSolver + symGaussSeidel, see SmoothSolver)
+  std::string solver = "cg";
   std::string preconditioner =
-      "boomeramg";                   ///< boomeramg | gamg | bjacobi_ilu | ilu | jacobi | none
-  double tolerance = 1e-6;           ///< absolute bound on the normalised residual (-)
-  double rel_tol = 0.0;              ///< bound relative to the initial residual (-), 0 = off
-  int max_iter = 1000;               ///< iteration cap; hitting it gives converged = false
-  int min_iter = 0;                  ///< iterations done even when already converged
-  int gmres_restart = 30;            ///< GMRES restart length
-  bool reuse_preconditioner = false; ///< keep the preconditioner across changed matrices
+      "boomeramg";         ///< boomeramg | gamg | bjacobi_ilu | ilu | jacobi | none
+  double tolerance = 1e-6; ///< absolute bound on the normalised residual (-)
+  double rel_tol = 0.0;    ///< bound relative to the initial residual (-), 0 = off
+  int max_iter = 1000;     ///< iteration cap; hitting it gives converged = false
+  int min_iter = 0;        ///< iterations done even when already converged
+  int gmres_restart = 30;  ///< GMRES restart length
+  int n_sweeps = 1;        ///< symgs: sweeps between residual checks
+  /// Krylov solvers: 0 or 1 = rebuild the preconditioner whenever the matrix values change;
+  /// N > 1 = build it on one matrix and keep it for the next N − 1 changed matrices (rebuild
+  /// every N changed matrices). The Krylov method always uses the current matrix, so the solve
+  /// still meets the tolerance, only with a staler preconditioner.
+  int reuse_preconditioner = 0;
 
   /// Checks names and ranges; InputError naming key and the valid choices otherwise.
   void validate(const std::string &key_path = "solver") const;

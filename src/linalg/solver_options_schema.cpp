@@ -11,7 +11,8 @@ const config::Schema<SolverOptions> &solver_options_schema() {
     s.text("solver", &O::solver)
         .one_of(O::solver_names())
         .defaults("cg")
-        .doc("Krylov method (direct = LU)");
+        .doc("Krylov method (direct = LU; symgs = symmetric Gauss-Seidel sweeps, no "
+             "preconditioner, like OpenFOAM's smoothSolver)");
     s.text("preconditioner", &O::preconditioner)
         .one_of(O::preconditioner_names())
         .defaults("boomeramg")
@@ -27,9 +28,14 @@ const config::Schema<SolverOptions> &solver_options_schema() {
     s.integer("max_iter", &O::max_iter).at_least(1).defaults(1000).doc("iteration cap");
     s.integer("min_iter", &O::min_iter).non_negative().defaults(0).doc("iterations always done");
     s.integer("gmres_restart", &O::gmres_restart).at_least(1).defaults(30).doc("GMRES restart");
-    s.boolean("reuse_preconditioner", &O::reuse_preconditioner)
-        .defaults(false)
-        .doc("keep the preconditioner when the matrix changes");
+    s.integer("n_sweeps", &O::n_sweeps)
+        .at_least(1)
+        .defaults(1)
+        .doc("symgs: sweeps between residual checks");
+    s.integer("reuse_preconditioner", &O::reuse_preconditioner)
+        .non_negative()
+        .defaults(0)
+        .doc("rebuild the preconditioner every N changed matrices (0 or 1: every time)");
     s.check([](const O &o, const config::Table &table) {
       if (o.tolerance == 0.0 && o.rel_tol == 0.0) {
         table.fail("tolerance", "tolerance and rel_tol are both 0: the solve could never stop");

@@ -1,2 +1,13 @@
 file(GLOB linalg_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 vtank_add_test(linalg_tests SOURCES ${linalg_test_sources} LIBS vtank::linalg)
+# MPI: the symmetric Gauss–Seidel solver and CsrHalo on 1 and 2 ranks equal the serial solve.
+add_executable(linalg_mpi_smooth_solver mpi_smooth_solver.cpp)
+vtank_target_flags(linalg_mpi_smooth_solver)
+target_link_libraries(linalg_mpi_smooth_solver PRIVATE vtank::linalg)
+foreach(np 1 2)
+  add_test(NAME linalg.mpi_smooth_solver.np${np}
+           COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${np} --oversubscribe
+                   $<TARGET_FILE:linalg_mpi_smooth_solver>)
+  set_tests_properties(linalg.mpi_smooth_solver.np${np} PROPERTIES LABELS unit
+                       ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;${VTANK_MPI_TEST_ENVIRONMENT}")
+endforeach()

@@ -31,6 +31,19 @@ TEST(SolverOptions, ParsesKnownKeys) {
   EXPECT_EQ(o.gmres_restart, 50);
 }
 
+TEST(SolverOptions, SmootherAndReuseKeys) {
+  const auto o = SolverOptions::from_map(
+      {{"solver", "symgs"}, {"n_sweeps", "3"}, {"reuse_preconditioner", "5"}});
+  EXPECT_EQ(o.solver, "symgs");
+  EXPECT_EQ(o.n_sweeps, 3);
+  EXPECT_EQ(o.reuse_preconditioner, 5);
+  EXPECT_NE(input_error({{"n_sweeps", "0"}}).find("n_sweeps"), std::string::npos);
+  EXPECT_NE(input_error({{"reuse_preconditioner", "-2"}}).find("reuse_preconditioner"),
+            std::string::npos);
+  EXPECT_NE(input_error({{"reuse_preconditioner", "true"}}).find("expected an integer"),
+            std::string::npos);
+}
+
 TEST(SolverOptions, UnknownKeyIsInputErrorWithSuggestion) {
   const auto msg = input_error({{"tolerence", "1e-6"}});
   EXPECT_NE(msg.find("solvers.p.tolerence"), std::string::npos) << msg;

@@ -42,5 +42,24 @@ TEST(SolverOptionsSchema, BadValuesNameFileLineAndKey) {
             "case.toml:2: solvers.p.max_iter: value 0 is out of range, must be >= 1");
 }
 
+TEST(SolverOptionsSchema, SmootherAndPreconditionerReuse) {
+  const auto doc = config::Document::parse_string(
+      "[solvers.U]\nsolver = \"symgs\"\nn_sweeps = 2\n[solvers.p]\nreuse_preconditioner = 4\n",
+      "case.toml");
+  const SolverOptions u = solver_options_schema().parse(doc.root().table("solvers").table("U"));
+  EXPECT_EQ(u.solver, "symgs");
+  EXPECT_EQ(u.n_sweeps, 2);
+  EXPECT_EQ(u.reuse_preconditioner, 0);
+  const SolverOptions p = solver_options_schema().parse(doc.root().table("solvers").table("p"));
+  EXPECT_EQ(p.reuse_preconditioner, 4);
+  EXPECT_EQ(p.n_sweeps, 1);
+  EXPECT_EQ(error_of("[solvers.p]\nn_sweeps = 0\n"),
+            "case.toml:2: solvers.p.n_sweeps: value 0 is out of range, must be >= 1");
+  EXPECT_NE(error_of("[solvers.p]\nreuse_preconditioner = -1\n").find("reuse_preconditioner"),
+            std::string::npos);
+  EXPECT_NE(error_of("[solvers.p]\nsolver = \"symgd\"\n").find("did you mean 'symgs'"),
+            std::string::npos);
+}
+
 } // namespace
 } // namespace vtank::linalg

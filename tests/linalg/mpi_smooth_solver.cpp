@@ -1,0 +1,147 @@
+// The symmetric Gauss–Seidel solver on N ranks (slabs of a structured grid, halo cells from
+// CsrHalo): the halo exchange delivers the owners' values, and the distributed solve (block
+// Jacobi across ranks) meets the tolerance and gives the serial solution and the distributed
+// Krylov solution (CG+BoomerAMG, BiCGStab+block-Jacobi ILU), for the SPD Poisson and a
+// non-symmetric upwind matrix. Run by ctest on 1 and 2 ranks:  mpiexec -n 2
+// build/tests/linalg/linalg_mpi_smooth_solver
+#include "poisson_grid.hpp"
+#include "vtank/linalg/csr_halo.hpp"
+#include "vtank/linalg/linear_solver.hpp"
+#include "vtank/linalg/petsc_session.hpp"
+#include "vtank/par/communicator.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+using namespace vtank;
+using namespace vtank::linalg;
+
+namespace {
+
+constexpr int nx = 10, ny = 9, nz = 12;
+
+/// Coefficients of the test matrix: Poisson (+2 per wall face) plus upwind convection c in +x,
+/// +y, +z (a(n,o) −= c, a(o,o) += c).
+struct Local {
+  std::shared_ptr<const CsrPattern> pattern;
+  std::unique_ptr<CsrMatrix> a;
+  std::vector<double> b;
+  GlobalIndex row_start = 0;
+};
+
+Local build(const test::GridFaces &g, double c, MPI_Comm comm, int rank, int size) {
+  const int k0 = nz * rank / size, k1 = nz * (rank + 1) / size;
+  const GlobalIndex r0 = GlobalIndex{k0} * nx * ny, r1 = GlobalIndex{k1} * nx * ny;
+  const auto n_owned = static_cast<Index>(r1 - r0);
+  RowLayout layout;
+  layout.comm = comm;
+  layout.row_start = r0;
+  layout.n_global = g.n_cells;
+  std::map<GlobalIndex, Index> local;
+  auto local_of = [&](GlobalIndex gi) {
+    if (gi >= r0 && gi < r1)
+      return static_cast<Index>(gi - r0);
+    const auto [it, added] =
+        local.emplace(gi, n_owned + static_cast<Index>(layout.halo_global.size()));
+    if (added)
+      layout.halo_global.push_back(gi);
+    return it->second;
+  };
+  std::vector<Index> fo, fn;
+  std::vector<std::size_t> global_face;
+  auto owned = [&](Index gi) { return gi >= r0 && gi < r1; };
+  for (std::size_t f = 0; f < g.owner.size(); ++f) {
+    if (!owned(g.owner[f]) && !owned(g.neighbour[f]))
+      continue;
+    fo.push_back(local_of(g.owner[f]));
+    fn.push_back(local_of(g.neighbour[f]));
+    global_face.push_back(f);
+  }
+  Local l;
+  l.row_start = r0;
+  l.pattern = std::make_shared<CsrPattern>(n_owned, fo, fn, layout);
+  l.a = std::make_unique<CsrMatrix>(l.pattern);
+  l.a->set_zero();
+  for (std::size_t f = 0; f < fo.size(); ++f) {
+    l.a->add_face(static_cast<Index>(f), -1.0, -1.0 - c);
+    if (fo[f] < n_owned)
+      l.a->add_diag(fo[f], 1.0 + c);
+    if (fn[f] < n_owned)
+      l.a->add_diag(fn[f], 1.0);
+  }
+  l.b.resize(static_cast<std::size_t>(n_owned));
+  for (Index i = 0; i < n_owned; ++i) {
+    const GlobalIndex gi = r0 + i;
+    const auto ii = static_cast<int>(gi % nx), jj = static_cast<int>(gi / nx % ny),
+               kk = static_cast<int>(gi / (nx * ny));
+    const int walls =
+        (ii == 0) + (ii == nx - 1) + (jj == 0) + (jj == ny - 1) + (kk == 0) + (kk == nz - 1);
+    l.a->add_diag(i, 2.0 * walls);
+    l.b[static_cast<std::size_t>(i)] = std::cos(0.13 * static_cast<double>(gi)) + 0.5;
+  }
+  return l;
+}
+
+SolverOptions options(const char *solver, const char *pc) {
+  SolverOptions o;
+  o.solver = solver;
+  o.preconditioner = pc;
+  o.tolerance = 1e-11;
+  o.max_iter = 20000;
+  return o;
+}
+
+} // namespace
+
+int main(int argc, char **argv) {
+  par::MpiSession mpi(&argc, &argv);
+  int failures = 0;
+  {
+    PetscSession petsc;
+    const auto comm = par::Communicator::world();
+    const auto g = test::grid_faces(nx, ny, nz);
+    for (const double c : {0.0, 1.5}) {
+      const auto serial = build(g, c, MPI_COMM_SELF, 0, 1);
+      const auto dist = build(g, c, comm.mpi_comm(), comm.rank(), comm.size());
+      // Halo exchange: every halo entry receives the value its owner holds (here: the index).
+      const auto &pat = *dist.pattern;
+      std::vector<double> probe(static_cast<std::size_t>(pat.n_rows() + pat.n_halo()), -1.0);
+      for (Index i = 0; i < pat.n_rows(); ++i)
+        probe[static_cast<std::size_t>(i)] = static_cast<double>(dist.row_start + i);
+      CsrHalo(pat).exchange(probe);
+      int bad_halo = 0;
+      for (Index h = 0; h < pat.n_halo(); ++h)
+        bad_halo += probe[static_cast<std::size_t>(pat.n_rows() + h)] !=
+                    static_cast<double>(pat.layout().halo_global[static_cast<std::size_t>(h)]);
+      std::vector<double> xs(serial.b.size(), 0.0), xd(dist.b.size(), 0.0), xk(xd);
+      const auto rs = LinearSolver(options("symgs", "none")).solve(*serial.a, serial.b, xs, "s");
+      const auto rd = LinearSolver(options("symgs", "none")).solve(*dist.a, dist.b, xd, "d");
+      const auto rk =
+          LinearSolver(c == 0.0 ? options("cg", "boomeramg") : options("bicgstab", "bjacobi_ilu"))
+              .solve(*dist.a, dist.b, xk, "k");
+      double diff = 0.0, diff_k = 0.0;
+      for (std::size_t i = 0; i < xd.size(); ++i) {
+        const double ref = xs[static_cast<std::size_t>(dist.row_start) + i];
+        diff = std::max(diff, std::abs(xd[i] - ref));
+        diff_k = std::max(diff_k, std::abs(xk[i] - ref));
+      }
+      diff = comm.max(diff);
+      diff_k = comm.max(diff_k);
+      const auto halo_errors = comm.sum(std::int64_t{bad_halo});
+      // 1e-11 normalised residual: the solutions (values O(0.1–10)) agree to ~1e-8.
+      const bool ok = halo_errors == 0 && rs.converged && rd.converged && rk.converged &&
+                      rd.final_residual < 1e-11 && diff < 1e-8 && diff_k < 1e-8;
+      if (comm.is_root()) {
+        std::printf("[mpi %d ranks] convection %.1f: symgs sweeps %d (serial %d), final residual "
+                    "%.2e, max |x - x_serial| = %.2e (Krylov %.2e, converged %d), halo "
+                    "errors %lld %s\n",
+                    comm.size(), c, rd.iterations, rs.iterations, rd.final_residual, diff, diff_k,
+                    rk.converged ? 1 : 0, static_cast<long long>(halo_errors),
+                    ok ? "ok" : "FAILED");
+      }
+      failures += ok ? 0 : 1;
+    }
+  }
+  return failures == 0 ? 0 : 1;
+}
