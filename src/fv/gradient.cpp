@@ -54,6 +54,47 @@ void gauss_linear(const FvMesh &fv, std::span<const double> cells, std::span<con
     g[uz(c)] /= m.cell_volume(c);
 }
 
+/// Intersection x_f' = w x_P + (1 − w) x_N of the line PN with the face plane: the point where
+/// the linear interpolant w φ_P + (1 − w) φ_N is exact for linear φ. Returns x_f − x_f' [m].
+Vec3 skew_vector(const FvMesh &fv, Index f) {
+  const auto &m = fv.mesh();
+  const double w = fv.weight(f);
+  return m.face_centre(f) - (w * m.cell_centre(m.owner(f)) + (1.0 - w) * m.cell_centre(fv.nbr(f)));
+}
+
+void least_squares(const FvMesh &fv, std::span<const double> cells,
+                   std::span<const double> boundary, std::vector<Vec3> &g);
+
+/// Gauss with skewness-corrected linear face values, φ_f = w φ_P + (1 − w) φ_N +
+/// (w ∇φ_P + (1 − w) ∇φ_N)·(x_f − x_f') with least-squares cell gradients (Ferziger & Perić 2002,
+/// §8.6; Jasak 1996, §3.3.1.3): the face value is then second order at the face centre on skewed
+/// meshes (split-hex faces, hanging faces), so the Gauss sum is exact for linear φ on any mesh
+/// (plain Gauss linear has an O(1) error there).
+void gauss_skew_corrected(const FvMesh &fv, std::span<const double> cells,
+                          std::span<const double> boundary, std::vector<Vec3> &g) {
+  const auto &m = fv.mesh();
+  std::vector<Vec3> ls(g.size(), Vec3::Zero());
+  least_squares(fv, cells, boundary, ls);
+  fv.exchange(std::span<double>(ls.data()->data(), ls.size() * 3), 3);
+  for (Index f = 0; f < m.n_faces(); ++f) {
+    const Index o = m.owner(f), n = fv.nbr(f);
+    double phi_f = 0.0;
+    if (n >= 0) {
+      const double w = fv.weight(f);
+      phi_f = w * cells[uz(o)] + (1.0 - w) * cells[uz(n)] +
+              (w * ls[uz(o)] + (1.0 - w) * ls[uz(n)]).dot(skew_vector(fv, f));
+    } else {
+      phi_f = boundary[uz(f - m.n_internal_faces())];
+    }
+    const Vec3 flux = phi_f * m.face_area(f);
+    g[uz(o)] += flux;
+    if (n >= 0 && n < m.n_cells())
+      g[uz(n)] -= flux;
+  }
+  for (Index c = 0; c < m.n_cells(); ++c)
+    g[uz(c)] /= m.cell_volume(c);
+}
+
 void least_squares(const FvMesh &fv, std::span<const double> cells,
                    std::span<const double> boundary, std::vector<Vec3> &g) {
   const auto &m = fv.mesh();
@@ -183,6 +224,34 @@ std::vector<Mat3> gauss_linear_vector(const FvMesh &fv, std::span<const Vec3> ce
   return g;
 }
 
+/// gauss_skew_corrected() of three components: least-squares gradients (one pass) for the
+/// skewness correction, then one Gauss pass.
+std::vector<Mat3> gauss_skew_corrected_vector(const FvMesh &fv, std::span<const Vec3> cells,
+                                              std::span<const Vec3> boundary) {
+  const auto &m = fv.mesh();
+  const std::vector<Mat3> ls = least_squares_vector(fv, cells, boundary);
+  std::vector<Mat3> g(cells.size(), Mat3::Zero());
+  for (Index f = 0; f < m.n_faces(); ++f) {
+    const Index o = m.owner(f), n = fv.nbr(f);
+    Vec3 phi_f;
+    if (n >= 0) {
+      const double w = fv.weight(f);
+      phi_f = w * cells[uz(o)] + (1.0 - w) * cells[uz(n)] +
+              (w * ls[uz(o)] + (1.0 - w) * ls[uz(n)]) * skew_vector(fv, f);
+    } else {
+      phi_f = boundary[uz(f - m.n_internal_faces())];
+    }
+    const Mat3 flux = phi_f * m.face_area(f).transpose();
+    g[uz(o)] += flux;
+    if (n >= 0 && n < m.n_cells())
+      g[uz(n)] -= flux;
+  }
+  for (Index c = 0; c < m.n_cells(); ++c)
+    g[uz(c)] /= m.cell_volume(c);
+  fv.exchange(std::span<double>(g.data()->data(), g.size() * 9), 9);
+  return g;
+}
+
 } // namespace
 
 GradientScheme GradientScheme::parse(std::string_view spec) {
@@ -192,7 +261,8 @@ GradientScheme GradientScheme::parse(std::string_view spec) {
   GradientScheme s;
   auto fail = [&]() -> GradientScheme {
     throw InputError("unknown gradient scheme '" + std::string(spec) +
-                     "' (valid: gauss_linear, least_squares, cell_limited <method> <k>, "
+                     "' (valid: gauss_linear, gauss_skew_corrected, least_squares, "
+                     "cell_limited <method> <k>, "
                      "face_limited <method> <k>)");
   };
   if (first == "cell_limited" || first == "face_limited") {
@@ -207,6 +277,8 @@ GradientScheme GradientScheme::parse(std::string_view spec) {
     return fail();
   if (method == "gauss_linear")
     s.method = Method::gauss_linear;
+  else if (method == "gauss_skew_corrected")
+    s.method = Method::gauss_skew_corrected;
   else if (method == "least_squares")
     s.method = Method::least_squares;
   else
@@ -217,10 +289,17 @@ GradientScheme GradientScheme::parse(std::string_view spec) {
 std::vector<Vec3> gradient_of(const FvMesh &fv, std::span<const double> cells,
                               std::span<const double> boundary, const GradientScheme &s) {
   std::vector<Vec3> g(uz(fv.n_total_cells()), Vec3::Zero());
-  if (s.method == GradientScheme::Method::gauss_linear)
+  switch (s.method) {
+  case GradientScheme::Method::gauss_linear:
     gauss_linear(fv, cells, boundary, g);
-  else
+    break;
+  case GradientScheme::Method::gauss_skew_corrected:
+    gauss_skew_corrected(fv, cells, boundary, g);
+    break;
+  case GradientScheme::Method::least_squares:
     least_squares(fv, cells, boundary, g);
+    break;
+  }
   if (s.limiter != GradientScheme::Limiter::none)
     limit(fv, cells, boundary, s, g);
   fv.exchange(std::span<double>(g.data()->data(), g.size() * 3), 3);
@@ -240,9 +319,15 @@ std::vector<Vec3> gradient<double>(const VolField<double> &phi, const GradientSc
 std::vector<Mat3> gradient_of(const FvMesh &fv, std::span<const Vec3> cells,
                               std::span<const Vec3> boundary, const GradientScheme &s) {
   if (s.limiter == GradientScheme::Limiter::none) {
-    return s.method == GradientScheme::Method::least_squares
-               ? least_squares_vector(fv, cells, boundary)
-               : gauss_linear_vector(fv, cells, boundary);
+    switch (s.method) {
+    case GradientScheme::Method::least_squares:
+      return least_squares_vector(fv, cells, boundary);
+    case GradientScheme::Method::gauss_skew_corrected:
+      return gauss_skew_corrected_vector(fv, cells, boundary);
+    case GradientScheme::Method::gauss_linear:
+      break;
+    }
+    return gauss_linear_vector(fv, cells, boundary);
   }
   std::vector<Mat3> g(cells.size(), Mat3::Zero());
   std::vector<double> ck(cells.size()), bk(boundary.size());

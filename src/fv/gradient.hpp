@@ -7,13 +7,17 @@
 namespace vtank::fv {
 
 /// Gradient scheme, read from names as in OpenFOAM's gradSchemes:
-///   "gauss_linear" | "least_squares" | "cell_limited <method> <k>" | "face_limited <method> <k>"
+///   "gauss_linear" | "gauss_skew_corrected" | "least_squares" | "cell_limited <method> <k>" |
+///   "face_limited <method> <k>"
 /// k ∈ [0, 1]: 1 = strict bounding (Barth–Jespersen), 0 = unlimited.
 /// Gauss: (∇φ)_P = Σ_f φ_f S_f / V_P with φ_f = w φ_P + (1 − w) φ_N (exact for linear φ on
-/// parallelepipeds only). Least squares: minimises Σ |d|⁻² (φ_N − φ_P − ∇φ_P·d)² over face
-/// neighbours and boundary faces — exact for linear φ on any mesh.
+/// parallelepipeds only; O(1) error where the line PN misses the face centre). Gauss skew
+/// corrected: the face value moved from the intersection of PN with the face to the face centre
+/// with the least-squares gradients, exact for linear φ on any mesh. Least squares: minimises Σ
+/// |d|⁻² (φ_N − φ_P − ∇φ_P·d)² over face neighbours and boundary faces — exact for linear φ on any
+/// mesh.
 struct GradientScheme {
-  enum class Method { gauss_linear, least_squares };
+  enum class Method { gauss_linear, least_squares, gauss_skew_corrected };
   enum class Limiter { none, cell, face };
   Method method = Method::least_squares;
   Limiter limiter = Limiter::none;

@@ -21,14 +21,19 @@ constexpr int kHexFaceHigh[6] = {0, 1, 0, 1, 1, 0};
 
 } // namespace
 
-PolyMesh checkerboard_polyhedral_box(const Vec3 &lo, const Vec3 &hi, std::array<Index, 3> n) {
+namespace {
+
+/// Checkerboard of n coarse cells; split[axis] = whether refined cells are halved along axis.
+PolyMesh checkerboard(const Vec3 &lo, const Vec3 &hi, std::array<Index, 3> n,
+                      std::array<Index, 3> split) {
   MeshBuilder builder;
-  const std::array<Index, 3> m{2 * n[0] + 1, 2 * n[1] + 1, 2 * n[2] + 1};
+  const std::array<Index, 3> m{split[0] * n[0] + 1, split[1] * n[1] + 1, split[2] * n[2] + 1};
   for (Index k = 0; k < m[2]; ++k) {
     for (Index j = 0; j < m[1]; ++j) {
       for (Index i = 0; i < m[0]; ++i) {
-        const Vec3 s(static_cast<double>(i) / (m[0] - 1), static_cast<double>(j) / (m[1] - 1),
-                     static_cast<double>(k) / (m[2] - 1));
+        const Vec3 s(static_cast<double>(i) / static_cast<double>(m[0] - 1),
+                     static_cast<double>(j) / static_cast<double>(m[1] - 1),
+                     static_cast<double>(k) / static_cast<double>(m[2] - 1));
         builder.add_point(lo + s.cwiseProduct(hi - lo));
       }
     }
@@ -63,17 +68,20 @@ PolyMesh checkerboard_polyhedral_box(const Vec3 &lo, const Vec3 &hi, std::array<
       for (Index i = 0; i < n[0]; ++i) {
         const bool refined = (i + j + k) % 2 == 0;
         std::vector<std::vector<Index>> faces;
-        for (int c = 0; c < 2; ++c) {
-          for (int b = 0; b < 2; ++b) {
-            for (int a = 0; a < 2; ++a) {
-              const auto hex = fine_hex(2 * i + a, 2 * j + b, 2 * k + c);
+        for (Index c = 0; c < split[2]; ++c) {
+          for (Index b = 0; b < split[1]; ++b) {
+            for (Index a = 0; a < split[0]; ++a) {
+              const auto hex = fine_hex(split[0] * i + a, split[1] * j + b, split[2] * k + c);
               if (refined) {
                 builder.add_cell(CellShape::hexahedron, hex);
                 continue;
               }
-              const int sub[3] = {a, b, c};
+              // Outer faces of the sub-hex: low side of sub-index 0, high side of the last one.
+              const Index sub[3] = {a, b, c};
               for (int f = 0; f < 6; ++f) {
-                if (sub[kHexFaceAxis[f]] == kHexFaceHigh[f]) {
+                const int axis = kHexFaceAxis[f];
+                const Index at = kHexFaceHigh[f] != 0 ? split[uz(axis)] - 1 : 0;
+                if (sub[axis] == at) {
                   faces.push_back({hex[uz(kHexFaces[f][0])], hex[uz(kHexFaces[f][1])],
                                    hex[uz(kHexFaces[f][2])], hex[uz(kHexFaces[f][3])]});
                 }
@@ -88,6 +96,16 @@ PolyMesh checkerboard_polyhedral_box(const Vec3 &lo, const Vec3 &hi, std::array<
     }
   }
   return builder.build();
+}
+
+} // namespace
+
+PolyMesh checkerboard_polyhedral_box(const Vec3 &lo, const Vec3 &hi, std::array<Index, 3> n) {
+  return checkerboard(lo, hi, n, {2, 2, 2});
+}
+
+PolyMesh checkerboard_polyhedral_slab(const Vec3 &lo, const Vec3 &hi, std::array<Index, 2> n) {
+  return checkerboard(lo, hi, {n[0], n[1], 1}, {2, 2, 1});
 }
 
 PolyMesh median_dual(const PolyMesh &tets) {

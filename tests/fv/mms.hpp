@@ -99,7 +99,8 @@ struct MmsResult {
 /// Solves the manufactured problem with Dirichlet values on every patch; outer (deferred
 /// correction / non-orthogonal) iterations until the linear solver's initial residual < 1e-10.
 inline MmsResult solve_mms(const mesh::PolyMesh &m, const std::string &scheme,
-                           const Manufactured &ms = {}, std::vector<double> *solution = nullptr) {
+                           const Manufactured &ms = {}, std::vector<double> *solution = nullptr,
+                           const std::string &gradient = "least_squares") {
   FvMesh fv(m);
   ScalarField phi(fv, "phi", 1.0);
   phi.set_all_conditions([&] {
@@ -112,13 +113,15 @@ inline MmsResult solve_mms(const mesh::PolyMesh &m, const std::string &scheme,
   for (Index c = 0; c < m.n_cells(); ++c)
     q[static_cast<std::size_t>(c)] = ms.source(m.cell_centre(c));
   const auto conv = make_convection_scheme(scheme);
+  const auto grad = GradientScheme::parse(gradient);
+  const auto lap = LaplacianScheme::parse("corrected", gradient);
   linalg::SolverOptions o = linalg::SolverOptions::asymmetric_default();
   o.tolerance = 1e-13;
   o.rel_tol = 0.0;
   linalg::LinearSolver solver(o);
   MmsResult r;
   for (r.outer_iterations = 1; r.outer_iterations <= 300; ++r.outer_iterations) {
-    auto eqn = fvm::div(flux, phi, *conv) - fvm::laplacian(ms.gamma, phi) == q;
+    auto eqn = fvm::div(flux, phi, *conv, grad) - fvm::laplacian(ms.gamma, phi, lap) == q;
     const auto rep = eqn.solve(solver);
     if (rep[0].initial_residual < 1e-10)
       break;

@@ -39,6 +39,55 @@ TEST(Gradient, LeastSquaresExactForLinearFieldsOnAnyMesh) {
   }
 }
 
+// The split-hex checkerboard puts the line PN of every coarse–fine face off the face centre
+// (by h/6 per tangential direction): plain Gauss linear is not even consistent there (O(1) error
+// for linear φ), the skewness-corrected Gauss gradient is exact for linear φ on every mesh with
+// planar faces (on warped faces x_f S_f is not the face integral of x: the random-distorted
+// hexahedra and median duals keep an O(1) error for any Gauss gradient; least squares is exact
+// there).
+std::vector<std::pair<std::string, mesh::PolyMesh>> planar_faced_meshes() {
+  std::vector<std::pair<std::string, mesh::PolyMesh>> out;
+  out.emplace_back("tetrahedral", unit_cube(MeshKind::tetrahedral, 4));
+  out.emplace_back("polyhedral", unit_cube(MeshKind::polyhedral, 4));
+  out.emplace_back("polyhedral slab",
+                   mesh::checkerboard_polyhedral_slab(Vec3::Zero(), Vec3(1.0, 1.0, 0.1), {5, 4}));
+  return out;
+}
+
+TEST(Gradient, GaussSkewCorrectedExactForLinearFieldsOnPlanarFacedMeshes) {
+  const Vec3 a(0.7, -1.3, 2.1);
+  for (const auto &[name, m] : planar_faced_meshes()) {
+    FvMesh fv(m);
+    const auto phi = sampled(fv, [&](const Vec3 &x) { return 3.0 + a.dot(x); });
+    const auto g = gradient(phi, GradientScheme::parse("gauss_skew_corrected"));
+    EXPECT_LT(max_gradient_error(fv, g, a), 1e-10) << name;
+    EXPECT_GT(max_gradient_error(fv, gradient(phi, GradientScheme::parse("gauss_linear")), a), 1e-3)
+        << name << ": skewed, plain Gauss linear is not exact";
+    std::vector<Vec3> u(phi.values().size());
+    for (std::size_t c = 0; c < u.size(); ++c)
+      u[c] = Vec3(phi.values()[c], 2.0 * phi.values()[c], -phi.values()[c]);
+    std::vector<Vec3> ub(static_cast<std::size_t>(m.n_boundary_faces()));
+    for (Index f = m.n_internal_faces(); f < m.n_faces(); ++f) {
+      const double v = phi.boundary_value(f);
+      ub[static_cast<std::size_t>(f - m.n_internal_faces())] = Vec3(v, 2.0 * v, -v);
+    }
+    const auto gu = gradient_of(fv, std::span<const Vec3>(u), std::span<const Vec3>(ub),
+                                GradientScheme::parse("gauss_skew_corrected"));
+    double e = 0.0;
+    for (Index c = 0; c < m.n_cells(); ++c) {
+      const auto &G = gu[static_cast<std::size_t>(c)];
+      e = std::max({e, (G.row(0).transpose() - a).norm(), (G.row(1).transpose() - 2.0 * a).norm(),
+                    (G.row(2).transpose() + a).norm()});
+    }
+    EXPECT_LT(e, 1e-10) << name << " (vector gradient)";
+  }
+  const auto m = unit_cube(MeshKind::polyhedral, 4);
+  FvMesh fv(m);
+  const auto phi = sampled(fv, [&](const Vec3 &x) { return 3.0 + a.dot(x); });
+  EXPECT_GT(max_gradient_error(fv, gradient(phi, GradientScheme::parse("gauss_linear")), a), 0.1)
+      << "plain Gauss linear should be inconsistent on the checkerboard";
+}
+
 TEST(Gradient, GaussLinearExactForLinearFieldsOnCartesian) {
   const Vec3 a(0.7, -1.3, 2.1);
   const auto m = mesh::box_mesh(Vec3::Zero(), Vec3(2.0, 1.0, 0.5), {6, 5, 4});
@@ -73,7 +122,7 @@ std::pair<double, double> gradient_l2(const mesh::PolyMesh &m, const char *schem
 // see a one-sided stencil (face value at h/2, neighbour at h) and are first order, as in every
 // cell-centred Gauss or least-squares gradient.
 TEST(Gradient, SecondOrderOnSmoothMeshes) {
-  for (const char *scheme : {"gauss_linear", "least_squares"}) {
+  for (const char *scheme : {"gauss_linear", "gauss_skew_corrected", "least_squares"}) {
     for (double grading : {1.0, 3.0}) {
       const auto coarse = mesh::box_mesh(Vec3::Zero(), Vec3::Ones(), {8, 8, 8},
                                          mesh::CellKind::hexahedra, {grading, 1.0, 1.0 / grading});
@@ -122,6 +171,8 @@ TEST(Gradient, SchemeNamesAreChecked) {
   EXPECT_EQ(s.limiter, GradientScheme::Limiter::face);
   EXPECT_EQ(s.method, GradientScheme::Method::gauss_linear);
   EXPECT_DOUBLE_EQ(s.k, 0.5);
+  EXPECT_EQ(GradientScheme::parse("gauss_skew_corrected").method,
+            GradientScheme::Method::gauss_skew_corrected);
 }
 
 } // namespace

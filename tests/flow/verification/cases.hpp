@@ -66,7 +66,8 @@ struct KovasznayRun {
   Algorithm algorithm = Algorithm::simple;
   double relax_u = 0.7, relax_p = 0.3; ///< the thesis' values (spec, Table 2.3)
   std::string convection = "linear_upwind";
-  double tolerance = 1e-8; ///< residual_u and residual_p of run_steady
+  std::string gradient = SolverSettings{}.gradient; ///< fv gradient scheme (solver default)
+  double tolerance = 1e-8;                          ///< residual_u and residual_p of run_steady
   int max_iterations = 5000;
   /// Linear solves per iteration: to `linear_tolerance` or a tenth (momentum) / a twentieth
   /// (pressure) of the initial residual, so that the initial residuals can fall below `tolerance`.
@@ -83,6 +84,7 @@ inline Level solve_kovasznay(const KovasznayRun &run) {
   s.relax_u = run.relax_u;
   s.relax_p = run.relax_p;
   s.convection = run.convection;
+  s.gradient = run.gradient;
   s.momentum_solver.tolerance = run.linear_tolerance;
   s.momentum_solver.rel_tol = 0.1;
   s.pressure_solver.tolerance = run.linear_tolerance;
