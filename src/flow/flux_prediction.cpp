@@ -3,7 +3,7 @@
 #include "vtank/flow/solver_impl.hpp"
 
 #include <algorithm>
-#include <array>
+#include <span>
 
 namespace vtank::flow {
 namespace {
@@ -100,17 +100,15 @@ void IncompressibleSolver::Impl::predict_flux(bool simplec) {
   };
   // Skewed faces: (H_c/A_c)_f gets the skewness correction (w ∇h_P + (1 − w) ∇h_N)·(x_f − x_f'),
   // x_f' where the line PN crosses the face, so that it is exact for linear fields.
-  std::array<std::vector<Vec3>, 3> gh;
+  // One three-component gradient (row d = ∇ of component d), bit-identical to three scalar ones.
+  std::vector<Mat3> gh;
   if (skewed) {
     const Index nb = m.n_boundary_faces();
-    std::vector<double> cells(uz(m.n_total_cells())), bvals(uz(nb));
-    for (int d = 0; d < 3; ++d) {
-      for (std::size_t c = 0; c < cells.size(); ++c)
-        cells[c] = face_h[c][d];
-      for (Index j = 0; j < nb; ++j)
-        bvals[uz(j)] = face_h[uz(m.owner(m.n_internal_faces() + j))][d];
-      gh[uz(d)] = fv::gradient_of(*fv, cells, bvals, gradient);
-    }
+    std::vector<Vec3> bvals(uz(nb));
+    for (Index j = 0; j < nb; ++j)
+      bvals[uz(j)] = face_h[uz(m.owner(m.n_internal_faces() + j))];
+    gh = fv::gradient_of(*fv, std::span<const Vec3>(face_h.data(), uz(m.n_total_cells())), bvals,
+                         gradient);
   }
   for (std::size_t i = 0; i < faces.size(); ++i) {
     const Index f = faces[i], o = m.owner(f), n = fv->nbr(f);
@@ -120,7 +118,8 @@ void IncompressibleSolver::Impl::predict_flux(bool simplec) {
       const Vec3 &sk = skew[i];
       const Vec3 &sf = m.face_area(f);
       for (int d = 0; d < 3; ++d)
-        hf += sf[d] * (w * gh[uz(d)][uz(o)] + (1.0 - w) * gh[uz(d)][uz(n)]).dot(sk);
+        hf += sf[d] *
+              (w * gh[uz(o)].row(d).transpose() + (1.0 - w) * gh[uz(n)].row(d).transpose()).dot(sk);
     }
     predict(f, w * face_r[uz(o)] + (1.0 - w) * face_r[uz(n)], hf);
   }

@@ -30,7 +30,7 @@ TEST(SolverCavityTiming, Piso200) {
   s.momentum_solver.tolerance = 1e-5;
   s.momentum_solver.rel_tol = 0.0;
   for (const bool reuse : {false, true}) {
-    s.pressure_solver.reuse_preconditioner = reuse;
+    s.pressure_solver.reuse_preconditioner = reuse ? 1000000 : 0; // never rebuilt / always
     IncompressibleSolver solver(fv, 0.01, cavity_boundaries(1.0), s);
     solver.initialise_fluxes();
     for (int i = 0; i < 3; ++i)
