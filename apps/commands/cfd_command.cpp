@@ -125,7 +125,7 @@ int run(const CfdOptions &o) {
     write_file_atomically(output / "resolved_case.toml", resolved_text(o, resolved));
   }
   comm.barrier();
-  const mesh::PolyMesh local = mesh::distribute(*global, comm);
+  const mesh::PolyMesh local = mesh::distribute(std::move(*global), comm);
   global.reset();
   const fv::FvMesh fv(local);
   flow::IncompressibleSolver solver(fv, c.fluid.kinematic_viscosity(), flow::flow_boundaries(c),

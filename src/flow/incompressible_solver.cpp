@@ -58,8 +58,8 @@ IncompressibleSolver::Impl::Impl(const fv::FvMesh &mesh, double nu_in,
       time(0.0, settings.dt,
            is_steady_algorithm(settings.algorithm) ? "steady" : settings.time_scheme),
       steady(is_steady_algorithm(settings.algorithm)), flux(uz(mesh.mesh().n_faces()), 0.0),
-      flux_prev(flux), flux_old(flux), flux_old_old(flux), u(mesh, "U"), p(mesh, "p"),
-      convection(fv::make_convection_scheme(settings.convection)),
+      flux_prev(flux), flux_old(steady ? fv::FaceScalars() : flux), flux_old_old(flux_old),
+      u(mesh, "U"), p(mesh, "p"), convection(fv::make_convection_scheme(settings.convection)),
       gradient(fv::GradientScheme::parse(settings.gradient)),
       laplacian(fv::LaplacianScheme::parse(settings.laplacian, settings.gradient)),
       u_solver(settings.momentum_solver), p_solver(settings.pressure_solver),
@@ -99,6 +99,8 @@ IncompressibleSolver::Impl::Impl(const fv::FvMesh &mesh, double nu_in,
     max_skew = std::max(max_skew, skew[i].norm() / d.norm());
   }
   skewed = settings.skewness_correction && mesh.global_sum(max_skew > 1e-8 ? 1.0 : 0.0) > 0.0;
+  if (!skewed)
+    std::vector<Vec3>().swap(skew); // only the skewness correction reads it
   const auto nt = uz(mesh.n_total_cells());
   face_kind.assign(uz(m.n_boundary_faces()), detail::FaceFluxKind::none);
   u_prev.assign(nt, Vec3::Zero());
@@ -107,7 +109,8 @@ IncompressibleSolver::Impl::Impl(const fv::FvMesh &mesh, double nu_in,
   rau_face.assign(uz(m.n_faces()), 0.0);
   hbya.assign(nt, Vec3::Zero());
   a_core.assign(uz(m.n_cells()), 0.0);
-  rt_cell.assign(nt, 0.0);
+  if (settings.algorithm == Algorithm::simplec) // r̃ = V/(A − ΣH): SIMPLEC only
+    rt_cell.assign(nt, 0.0);
   face_h.assign(nt, Vec3::Zero());
   face_r.assign(nt, 0.0);
   div_flux.assign(uz(m.n_cells()), 0.0);
@@ -198,8 +201,10 @@ void IncompressibleSolver::initialise_fluxes() {
   s.u.correct_boundary_conditions(t);
   s.p.correct_boundary_conditions(t);
   s.flux_prev = s.flux;
-  s.flux_old = s.flux;
-  s.flux_old_old = s.flux;
+  if (!s.steady) { // old-time fluxes: transient runs only (steady keeps them empty)
+    s.flux_old = s.flux;
+    s.flux_old_old = s.flux;
+  }
 }
 
 StepReport IncompressibleSolver::advance() {

@@ -31,7 +31,8 @@ struct IncompressibleSolver::Impl {
   std::vector<Vec3> skew; ///< x_f − x_f' per coupled face, x_f' on the line PN [m]
 
   // Fields and fluxes.
-  fv::FaceScalars flux, flux_prev, flux_old, flux_old_old;
+  fv::FaceScalars flux, flux_prev;
+  fv::FaceScalars flux_old, flux_old_old; ///< old-time fluxes: transient only (steady: empty)
   fv::VectorField u;
   fv::ScalarField p;
   std::vector<detail::FaceFluxKind> face_kind; ///< boundary faces (index f − n_internal)
@@ -55,7 +56,7 @@ struct IncompressibleSolver::Impl {
   std::vector<Vec3> face_h;           ///< cell vector interpolated to faces: H_c/A_c (consistent)
   std::vector<double> face_r;         ///< V/A_c per cell (consistent) or V/A (plain) [s]
   std::vector<double> rau;            ///< V/A_P, cells incl. halos [s]
-  std::vector<double> rt_cell;        ///< SIMPLEC V/(A − ΣH), cells incl. halos [s]
+  std::vector<double> rt_cell;        ///< SIMPLEC V/(A − ΣH), cells incl. halos [s] (else empty)
   std::vector<double> rau_face;       ///< (V/A)_f on all faces [s]
   std::vector<Vec3> hbya;             ///< H/A, cells incl. halos [m/s]
   std::vector<double> div_flux;       ///< Σ_f F*_f per cell [m³/s]

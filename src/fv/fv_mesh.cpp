@@ -14,8 +14,10 @@ FvMesh::FvMesh(const mesh::PolyMesh &m) : mesh_(&m) {
   nbr_.assign(nf, -1);
   weight_.assign(nf, 1.0);
   delta_coeff_.assign(nf, 0.0);
-  delta_.assign(nf, Vec3::Zero());
-  correction_.assign(nf, Vec3::Zero());
+  Index n_coupled = m.n_internal_faces();
+  for (Index p = 0; p < static_cast<Index>(m.patches().size()); ++p)
+    n_coupled += is_coupled_patch(p) ? m.patches()[uz(p)].size : 0;
+  coupled_.reserve(uz(n_coupled));
   for (Index f = 0; f < m.n_internal_faces(); ++f) {
     coupled_.push_back(f);
     nbr_[uz(f)] = m.neighbour(f);
@@ -41,10 +43,7 @@ FvMesh::FvMesh(const mesh::PolyMesh &m) : mesh_(&m) {
                        ": cell-centre distance is not positive along the face normal "
                        "(inverted or degenerate cell)");
     }
-    const double s2 = s.squaredNorm();
-    delta_[uz(f)] = d;
-    delta_coeff_[uz(f)] = std::sqrt(s2) / ds;
-    correction_[uz(f)] = s - d * (s2 / ds);
+    delta_coeff_[uz(f)] = std::sqrt(s.squaredNorm()) / ds;
     if (n >= 0) {
       const double own = std::abs(s.dot(xf - xp));
       const double nei = std::abs(s.dot(m.cell_centre(n) - xf));
@@ -62,9 +61,10 @@ FvMesh::FvMesh(const mesh::PolyMesh &m) : mesh_(&m) {
   for (Index c = 0; c < m.n_cells(); ++c)
     rows[uz(c)] = static_cast<double>(start + c);
   exchange(rows, 1);
-  row_of_.resize(rows.size());
-  for (std::size_t c = 0; c < rows.size(); ++c)
-    row_of_[c] = static_cast<std::int64_t>(rows[c]);
+  row_start_ = start;
+  halo_row_.reserve(rows.size() - uz(m.n_cells()));
+  for (std::size_t c = uz(m.n_cells()); c < rows.size(); ++c)
+    halo_row_.push_back(static_cast<std::int64_t>(rows[c]));
 }
 
 bool FvMesh::is_coupled_patch(Index p) const { return mesh_->patches()[uz(p)].type == "processor"; }
@@ -116,11 +116,9 @@ const std::shared_ptr<const linalg::CsrPattern> &FvMesh::pattern() const {
     linalg::RowLayout layout;
     const auto &comm = mesh_->halo().comm();
     layout.comm = comm.is_serial() ? MPI_COMM_SELF : comm.mpi_comm();
-    layout.row_start = mesh_->n_cells() > 0 ? row_of_[0] : 0;
+    layout.row_start = mesh_->n_cells() > 0 ? row_start_ : 0;
     layout.n_global = comm.sum(static_cast<std::int64_t>(mesh_->n_cells()));
-    for (Index c = mesh_->n_cells(); c < mesh_->n_total_cells(); ++c) {
-      layout.halo_global.push_back(row_of_[uz(c)]);
-    }
+    layout.halo_global = halo_row_;
     pattern_ = std::make_shared<linalg::CsrPattern>(mesh_->n_cells(), o, n, std::move(layout));
   }
   return pattern_;

@@ -17,6 +17,8 @@ namespace vtank::fv {
 ///  - the over-relaxed split S_f = d_f |S_f|²/(d_f·S_f) + k_f, k_f = correction vector [m²];
 ///  - weight(f): linear-interpolation weight of the owner, |S·(x_N − x_f)|/(|S·(x_f − x_P)| +
 ///    |S·(x_N − x_f)|) (1 on boundary faces).
+/// Stored per face: nbr, weight, delta_coeff (16 B + 4 B); d_f and k_f are recomputed from the
+/// PolyMesh geometry on each call (same expressions as at construction, so bit-identical).
 class FvMesh {
 public:
   explicit FvMesh(const mesh::PolyMesh &mesh);
@@ -29,8 +31,18 @@ public:
   [[nodiscard]] Index nbr(Index f) const { return nbr_[uz(f)]; }
   [[nodiscard]] double weight(Index f) const { return weight_[uz(f)]; }
   [[nodiscard]] double delta_coeff(Index f) const { return delta_coeff_[uz(f)]; }
-  [[nodiscard]] const Vec3 &delta(Index f) const { return delta_[uz(f)]; }
-  [[nodiscard]] const Vec3 &correction(Index f) const { return correction_[uz(f)]; }
+  /// d_f = x_N − x_P (x_f − x_P on boundary faces) [m].
+  [[nodiscard]] Vec3 delta(Index f) const {
+    const Index n = nbr_[uz(f)];
+    const Vec3 &xp = mesh_->cell_centre(mesh_->owner(f));
+    return n >= 0 ? Vec3(mesh_->cell_centre(n) - xp) : Vec3(mesh_->face_centre(f) - xp);
+  }
+  /// k_f = S_f − d_f |S_f|²/(d_f·S_f), the over-relaxed non-orthogonal correction vector [m²].
+  [[nodiscard]] Vec3 correction(Index f) const {
+    const Vec3 &s = mesh_->face_area(f);
+    const Vec3 d = delta(f);
+    return s - d * (s.squaredNorm() / d.dot(s));
+  }
   [[nodiscard]] Vec3 normal(Index f) const {
     return mesh_->face_area(f) / mesh_->face_area_magnitude(f);
   }
@@ -42,7 +54,9 @@ public:
   /// Matrix pattern over owned cells with coupled faces in coupled_faces() order.
   [[nodiscard]] const std::shared_ptr<const linalg::CsrPattern> &pattern() const;
   /// Global matrix row of local cell c (contiguous per rank, rank order).
-  [[nodiscard]] std::int64_t matrix_row(Index c) const { return row_of_[uz(c)]; }
+  [[nodiscard]] std::int64_t matrix_row(Index c) const {
+    return c < mesh_->n_cells() ? row_start_ + c : halo_row_[uz(c - mesh_->n_cells())];
+  }
   /// Inverse Gram matrix of the least-squares gradient of every owned cell,
   /// (Σ_partners |d|⁻² d dᵀ)⁻¹ with d from the cell centre to each face partner (neighbour or
   /// halo cell centre, boundary face centre) [1/m⁰: |d|⁻² d dᵀ is dimensionless]. Geometry only:
@@ -58,8 +72,8 @@ private:
   const mesh::PolyMesh *mesh_;
   std::vector<Index> coupled_, nbr_;
   std::vector<double> weight_, delta_coeff_;
-  std::vector<Vec3> delta_, correction_;
-  std::vector<std::int64_t> row_of_;
+  std::int64_t row_start_ = 0;         ///< global matrix row of local cell 0
+  std::vector<std::int64_t> halo_row_; ///< global matrix row of each halo cell
   mutable std::shared_ptr<const linalg::CsrPattern> pattern_;
   mutable std::vector<Mat3> ls_inverse_;
 };

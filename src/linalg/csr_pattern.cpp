@@ -3,6 +3,7 @@
 #include "vtank/core/error.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <numeric>
 #include <string>
 
@@ -16,8 +17,11 @@ GlobalIndex CsrPattern::global_of(Index local) const {
 }
 
 bool CsrPattern::is_distributed() const {
+  int initialised = 0;
+  MPI_Initialized(&initialised);
   int size = 1;
-  MPI_Comm_size(layout_.comm, &size);
+  if (initialised)
+    MPI_Comm_size(layout_.comm, &size);
   return size > 1;
 }
 
@@ -45,6 +49,11 @@ CsrPattern::CsrPattern(Index n_owned, std::span<const Index> face_owner,
   }
   std::vector<std::int64_t> start(n_rows + 1, 0);
   std::partial_sum(count.begin(), count.end() - 1, start.begin() + 1);
+  if (start[n_rows] > std::numeric_limits<Position>::max()) {
+    throw RunError("CsrPattern: " + std::to_string(start[n_rows]) +
+                   " matrix entries on one rank exceed the 32-bit position range (" +
+                   std::to_string(std::numeric_limits<Position>::max()) + "); run on more ranks");
+  }
   std::vector<Index> raw(static_cast<std::size_t>(start[n_rows]));
   std::vector<std::int64_t> fill(start.begin(), start.end() - 1);
   for (Index i = 0; i < n_owned; ++i)
@@ -56,8 +65,14 @@ CsrPattern::CsrPattern(Index n_owned, std::span<const Index> face_owner,
     if (n < n_owned)
       raw[static_cast<std::size_t>(fill[static_cast<std::size_t>(n)]++)] = o;
   }
+  // Global columns are kept only where they differ from the local ones or PETSc's MPIAIJ
+  // assembly needs them.
+  const bool keep_global = !layout_.halo_global.empty() || layout_.row_start != 0 ||
+                           n_global_ != n_owned || is_distributed();
   row_ptr_.assign(n_rows + 1, 0);
   local_cols_.reserve(raw.size());
+  if (keep_global)
+    cols_.reserve(raw.size());
   d_nnz_.assign(n_rows, 0);
   o_nnz_.assign(n_rows, 0);
   diag_pos_.assign(n_rows, -1);
@@ -67,18 +82,24 @@ CsrPattern::CsrPattern(Index n_owned, std::span<const Index> face_owner,
     last = std::unique(first, last);
     for (auto it = first; it != last; ++it) {
       if (*it == static_cast<Index>(i))
-        diag_pos_[i] = static_cast<std::int64_t>(local_cols_.size());
+        diag_pos_[i] = static_cast<Position>(local_cols_.size());
       local_cols_.push_back(*it);
-      cols_.push_back(global_of(*it));
+      if (keep_global)
+        cols_.push_back(global_of(*it));
       (*it < n_owned ? d_nnz_[i] : o_nnz_[i]) += 1;
     }
-    row_ptr_[i + 1] = static_cast<std::int64_t>(local_cols_.size());
+    row_ptr_[i + 1] = static_cast<Position>(local_cols_.size());
   }
+  local_cols_.shrink_to_fit();
+  cols_.shrink_to_fit();
   // Face coefficient positions by binary search in the (sorted) rows.
-  auto find = [this](Index row, Index col) -> std::int64_t {
+  auto find = [this](Index row, Index col) -> Position {
     const auto r = static_cast<std::size_t>(row);
-    const auto b = cols_.begin() + row_ptr_[r], e = cols_.begin() + row_ptr_[r + 1];
-    return std::lower_bound(b, e, global_of(col)) - cols_.begin();
+    const auto b = local_cols_.begin() + row_ptr_[r], e = local_cols_.begin() + row_ptr_[r + 1];
+    const GlobalIndex g = global_of(col);
+    return static_cast<Position>(
+        std::lower_bound(b, e, g, [this](Index a, GlobalIndex v) { return global_of(a) < v; }) -
+        local_cols_.begin());
   };
   upper_pos_.assign(face_owner.size(), -1);
   lower_pos_.assign(face_owner.size(), -1);

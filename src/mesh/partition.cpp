@@ -118,4 +118,13 @@ PolyMesh distribute(const PolyMesh &global, const par::Communicator &comm, Parti
   return extract_local_mesh(global, {part.begin(), part.end()}, comm);
 }
 
+PolyMesh distribute(PolyMesh &&global, const par::Communicator &comm, PartitionMethod method) {
+  if (comm.is_serial()) {
+    return std::move(global);
+  }
+  PolyMesh local = distribute(static_cast<const PolyMesh &>(global), comm, method);
+  global = PolyMesh();
+  return local;
+}
+
 } // namespace vtank::mesh

@@ -30,5 +30,9 @@ enum class PartitionMethod {
 /// Collective: partition on the root, broadcast, extract. Returns `global` itself in serial.
 [[nodiscard]] PolyMesh distribute(const PolyMesh &global, const par::Communicator &comm,
                                   PartitionMethod method = PartitionMethod::metis);
+/// As above, consuming the whole mesh: in serial it is moved into the result (no copy), in
+/// parallel it is freed before returning, so that only this rank's part stays in memory.
+[[nodiscard]] PolyMesh distribute(PolyMesh &&global, const par::Communicator &comm,
+                                  PartitionMethod method = PartitionMethod::metis);
 
 } // namespace vtank::mesh

@@ -29,6 +29,13 @@ PolyMesh::PolyMesh(std::vector<Vec3> points, std::vector<Index> face_point_offse
     n_cells = max_cell + 1;
   }
   n_cells_ = n_cells;
+  // Readers and generators grow these by push_back: give back the spare capacity (up to half
+  // of the mesh's topology memory) before the geometry is added.
+  points_.shrink_to_fit();
+  face_point_offsets_.shrink_to_fit();
+  face_points_.shrink_to_fit();
+  owner_.shrink_to_fit();
+  neighbour_.shrink_to_fit();
   check_topology();
   build_cell_faces();
   compute_geometry();
@@ -138,7 +145,6 @@ void PolyMesh::compute_geometry() {
   const auto nf = uz(n_faces());
   face_centres_.assign(nf, Vec3::Zero());
   face_areas_.assign(nf, Vec3::Zero());
-  face_area_mags_.assign(nf, 0.0);
   for (Index f = 0; f < n_faces(); ++f) {
     const auto pts = face_points(f);
     Vec3 estimate = Vec3::Zero();
@@ -160,7 +166,6 @@ void PolyMesh::compute_geometry() {
     }
     face_centres_[uz(f)] = sum_a > 1e-300 ? Vec3(sum_ac / (3.0 * sum_a)) : estimate;
     face_areas_[uz(f)] = 0.5 * sum_n;
-    face_area_mags_[uz(f)] = face_areas_[uz(f)].norm();
   }
 
   const auto nc = uz(n_cells_);
@@ -226,9 +231,6 @@ void PolyMesh::adopt_geometry(std::vector<Vec3> face_centres, std::vector<Vec3> 
   }
   face_centres_ = std::move(face_centres);
   face_areas_ = std::move(face_areas);
-  for (std::size_t f = 0; f < face_areas_.size(); ++f) {
-    face_area_mags_[f] = face_areas_[f].norm();
-  }
   cell_centres_ = std::move(cell_centres);
   cell_volumes_ = std::move(cell_volumes);
 }

@@ -111,7 +111,8 @@ public:
   [[nodiscard]] const Vec3 &face_centre(Index f) const { return face_centres_[uz(f)]; }
   /// Face area vector S_f = ½ Σ (p_{i+1} − p_i) × (x_est − p_i), pointing out of the owner [m²].
   [[nodiscard]] const Vec3 &face_area(Index f) const { return face_areas_[uz(f)]; }
-  [[nodiscard]] double face_area_magnitude(Index f) const { return face_area_mags_[uz(f)]; }
+  /// |S_f| [m²] (recomputed from face_area(): not stored).
+  [[nodiscard]] double face_area_magnitude(Index f) const { return face_areas_[uz(f)].norm(); }
   /// Cell centroid from pyramids (face, centre estimate), the estimate being the mean of the
   /// cell's face centres; defined for owned and halo cells.
   [[nodiscard]] const Vec3 &cell_centre(Index c) const { return cell_centres_[uz(c)]; }
@@ -174,7 +175,6 @@ private:
 
   std::vector<Vec3> face_centres_;
   std::vector<Vec3> face_areas_;
-  std::vector<double> face_area_mags_;
   std::vector<Vec3> cell_centres_;
   std::vector<double> cell_volumes_;
 

@@ -15,8 +15,7 @@ TEST(CsrPattern, StructuredGridHasSevenPointRows) {
   for (Index i = 0; i < p.n_rows(); ++i) {
     const auto rp = p.row_ptr();
     for (auto k = rp[static_cast<std::size_t>(i)] + 1; k < rp[static_cast<std::size_t>(i) + 1]; ++k)
-      ASSERT_LT(p.global_cols()[static_cast<std::size_t>(k - 1)],
-                p.global_cols()[static_cast<std::size_t>(k)]);
+      ASSERT_LT(p.global_col(k - 1), p.global_col(k));
     EXPECT_EQ(p.local_cols()[static_cast<std::size_t>(p.diag_pos(i))], i);
   }
   for (Index f = 0; f < p.n_faces(); ++f) {
@@ -25,6 +24,10 @@ TEST(CsrPattern, StructuredGridHasSevenPointRows) {
     EXPECT_EQ(p.local_cols()[static_cast<std::size_t>(p.lower_pos(f))],
               g.owner[static_cast<std::size_t>(f)]);
   }
+  // A serial pattern stores no second (global) copy of its columns: global == local.
+  EXPECT_TRUE(p.global_cols().empty());
+  for (std::int64_t k = 0; k < p.nnz(); ++k)
+    ASSERT_EQ(p.global_col(k), p.local_cols()[static_cast<std::size_t>(k)]);
 }
 
 TEST(CsrPattern, DuplicateFacesMergeAndAccumulate) {
@@ -52,7 +55,10 @@ TEST(CsrPattern, HaloColumnsGoToOffDiagonalBlock) {
   EXPECT_EQ(p.d_nnz()[1], 2);
   EXPECT_EQ(p.o_nnz()[1], 1);
   EXPECT_EQ(p.global_cols()[2], 3); // row 1 sorted by global index: 3, 10, 11
-  EXPECT_EQ(p.lower_pos(1), -1);    // the halo row is not assembled here
+  EXPECT_EQ(p.global_col(2), 3);
+  EXPECT_EQ(p.local_cols()[2], 2); // the halo cell
+  EXPECT_EQ(p.upper_pos(1), 2);    // a(1, halo) sits at the halo column of row 1
+  EXPECT_EQ(p.lower_pos(1), -1);   // the halo row is not assembled here
 }
 
 TEST(CsrPattern, InvalidFaceIsRejected) {
