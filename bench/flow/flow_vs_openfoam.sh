@@ -67,18 +67,25 @@ timed() { # timed LOG CMD...: stamped log with /usr/bin/time -v appended
 now() { echo "$EPOCHREALTIME"; }
 say() { echo "$*" | tee -a "$WORK/results.txt"; }
 say "# $(date -u '+%F %T UTC') $(uname -n), load average: $(cut -d' ' -f1-3 /proc/loadavg)"
+# Per-step times for the ratio table printed at the end (key -> seconds).
+declare -A T=()
 
 part_ico() {
   local c="$WORK/ico200"
   foam_ico_cavity "$c" 200 220
   run blockMesh -case "$c" > "$c/log.blockMesh"
   timed "$c/log.icoFoam" icoFoam -case "$c"
-  say "openfoam icoFoam cavity 200x200: $(python3 "$HERE/foam_log.py" "$c/log.icoFoam" 20)"
+  local f
+  f=$(python3 "$HERE/foam_log.py" "$c/log.icoFoam" 20)
+  say "openfoam icoFoam cavity 200x200: $f"
+  T[foam_ico_wall]=$(field "$f" wall_per_step_s); T[foam_ico_cpu]=$(field "$f" cpu_per_step_s)
   have_vtank_cfd || { say "vtank cfd cavity 200x200: not available in $BUILD"; return; }
   local a b
   a=$(vtank_run "$WORK/vtank_ico20" -- "$CASES/cavity_piso_200.toml" --set solver.end_time=0.005)
   b=$(vtank_run "$WORK/vtank_ico220" -- "$CASES/cavity_piso_200.toml" --set solver.end_time=0.055)
-  say "vtank cfd cavity 200x200 (steps 21..220): wall_per_step_s=$(echo "($(field "$b" wall_s) - $(field "$a" wall_s)) / 200" | bc -l | cut -c1-8) cpu_per_step_s=$(echo "($(field "$b" cpu_s) - $(field "$a" cpu_s)) / 200" | bc -l | cut -c1-8) max_rss_kb=$(field "$b" max_rss_kb)"
+  T[vtank_ico_wall]=$(echo "($(field "$b" wall_s) - $(field "$a" wall_s)) / 200" | bc -l | cut -c1-8)
+  T[vtank_ico_cpu]=$(echo "($(field "$b" cpu_s) - $(field "$a" cpu_s)) / 200" | bc -l | cut -c1-8)
+  say "vtank cfd cavity 200x200 (steps 21..220): wall_per_step_s=${T[vtank_ico_wall]} cpu_per_step_s=${T[vtank_ico_cpu]} max_rss_kb=$(field "$b" max_rss_kb)"
 }
 
 part_steady() {
@@ -123,9 +130,14 @@ part_pitz3d() {
   r1=$(python3 "$HERE/foam_log.py" "$c/log.simpleFoam.1" 2)
   local rss=${r1##*max_rss_kb=}; rss=${rss%% *}
   say "openfoam simpleFoam laminar pitzDaily3D ($cells cells) 1 rank: $r1 bytes_per_cell=$(( rss * 1024 / cells ))"
+  T[foam_pitz3d_1_wall]=$(field "$r1" wall_per_step_s); T[foam_pitz3d_1_cpu]=$(field "$r1" cpu_per_step_s)
+  T[foam_pitz3d_1_bpc]=$(( rss * 1024 / cells ))
   run decomposePar -force -case "$c" > "$c/log.decomposePar"
   timed "$c/log.simpleFoam.2" mpirun -np 2 --allow-run-as-root --oversubscribe simpleFoam -parallel -case "$c"
-  say "openfoam simpleFoam laminar pitzDaily3D 2 ranks: $(python3 "$HERE/foam_log.py" "$c/log.simpleFoam.2" 2)"
+  local r2
+  r2=$(python3 "$HERE/foam_log.py" "$c/log.simpleFoam.2" 2)
+  say "openfoam simpleFoam laminar pitzDaily3D 2 ranks: $r2"
+  T[foam_pitz3d_2_wall]=$(field "$r2" wall_per_step_s)
   have_vtank_cfd || { say "vtank cfd pitzDaily3D: not available in $BUILD (mesh: $c/constant/polyMesh)"; return; }
   local np a b
   for np in 1 2; do
@@ -133,7 +145,10 @@ part_pitz3d() {
     (( np > 1 )) && launch=(mpirun -np "$np" --allow-run-as-root --oversubscribe)
     a=$(vtank_run "$WORK/vtank_pitz3d_${np}_2" "${launch[@]}" -- "$CASES/pitz3d_laminar.toml" --set "mesh.file=\"$c\"" --set solver.max_iterations=2)
     b=$(vtank_run "$WORK/vtank_pitz3d_${np}_8" "${launch[@]}" -- "$CASES/pitz3d_laminar.toml" --set "mesh.file=\"$c\"" --set solver.max_iterations=8)
-    say "vtank cfd pitzDaily3D $np rank(s) (iterations 3..8): wall_per_step_s=$(echo "($(field "$b" wall_s) - $(field "$a" wall_s)) / 6" | bc -l | cut -c1-8) cpu_per_step_s=$(echo "($(field "$b" cpu_s) - $(field "$a" cpu_s)) / 6" | bc -l | cut -c1-8) max_rss_kb=$(field "$b" max_rss_kb) bytes_per_cell=$(( $(field "$b" max_rss_kb) * 1024 / cells )) ($b)"
+    T[vtank_pitz3d_${np}_wall]=$(echo "($(field "$b" wall_s) - $(field "$a" wall_s)) / 6" | bc -l | cut -c1-8)
+    T[vtank_pitz3d_${np}_cpu]=$(echo "($(field "$b" cpu_s) - $(field "$a" cpu_s)) / 6" | bc -l | cut -c1-8)
+    T[vtank_pitz3d_${np}_bpc]=$(( $(field "$b" max_rss_kb) * 1024 / cells ))
+    say "vtank cfd pitzDaily3D $np rank(s) (iterations 3..8): wall_per_step_s=${T[vtank_pitz3d_${np}_wall]} cpu_per_step_s=${T[vtank_pitz3d_${np}_cpu]} max_rss_kb=$(field "$b" max_rss_kb) bytes_per_cell=${T[vtank_pitz3d_${np}_bpc]} ($b)"
   done
 }
 
@@ -150,5 +165,30 @@ part_dfg() {
   done
 }
 
+# ratio_row LABEL FOAM_KEY VTANK_KEY: one table row, ratio = OpenFOAM time / vtank time.
+ratio_row() {
+  local f=${T[$2]:-} v=${T[$3]:-}
+  [[ -n $f && -n $v ]] || return 0
+  say "| $1 | $f | $v | $(echo "$f / $v" | bc -l | cut -c1-5) |"
+}
+speedup() { # speedup KEY1 KEY2: T[KEY1] / T[KEY2]
+  [[ -n ${T[$1]:-} && -n ${T[$2]:-} ]] && echo "$(echo "${T[$1]} / ${T[$2]}" | bc -l | cut -c1-5)" || echo "-"
+}
+
 for p in $PARTS; do "part_$p"; done
+
+if (( ${#T[@]} > 0 )); then
+  say ""
+  say "| per step (s) | OpenFOAM | vtank | ratio (OpenFOAM / vtank; target >= 2) |"
+  say "|---|---|---|---|"
+  ratio_row "cavity 200^2 PISO, wall" foam_ico_wall vtank_ico_wall
+  ratio_row "cavity 200^2 PISO, CPU" foam_ico_cpu vtank_ico_cpu
+  ratio_row "pitzDaily 3-D SIMPLE, 1 rank, wall" foam_pitz3d_1_wall vtank_pitz3d_1_wall
+  ratio_row "pitzDaily 3-D SIMPLE, 1 rank, CPU" foam_pitz3d_1_cpu vtank_pitz3d_1_cpu
+  ratio_row "pitzDaily 3-D SIMPLE, 2 ranks, wall" foam_pitz3d_2_wall vtank_pitz3d_2_wall
+  if [[ -n ${T[vtank_pitz3d_2_wall]:-} ]]; then
+    say "2-rank speedup (wall, target >= 1.8): OpenFOAM $(speedup foam_pitz3d_1_wall foam_pitz3d_2_wall), vtank $(speedup vtank_pitz3d_1_wall vtank_pitz3d_2_wall)"
+    say "peak RSS per cell, 1 rank (B): OpenFOAM ${T[foam_pitz3d_1_bpc]:-}, vtank ${T[vtank_pitz3d_1_bpc]:-}"
+  fi
+fi
 echo "results: $WORK/results.txt"
