@@ -10,6 +10,10 @@ namespace {
 
 std::size_t uz(Index i) { return static_cast<std::size_t>(i); }
 
+bool same_scheme(const fv::GradientScheme &a, const fv::GradientScheme &b) {
+  return a.method == b.method && a.limiter == b.limiter && a.k == b.k;
+}
+
 std::span<double> doubles(std::vector<Vec3> &v) {
   return {reinterpret_cast<double *>(v.data()), v.size() * 3};
 }
@@ -138,9 +142,12 @@ void IncompressibleSolver::Impl::simplec_face_shift() {
   const auto &m = fv->mesh();
   const Index nif = m.n_internal_faces();
   const auto faces = fv->coupled_faces();
-  std::vector<Vec3> g;
-  if (!orthogonal)
-    g = fv::gradient(p, laplacian.gradient);
+  // ∇p° of the non-orthogonal part; the momentum predictor's ∇p of the same p when the schemes
+  // agree (the default), so that it is not computed twice.
+  std::vector<Vec3> g_own;
+  if (!orthogonal && !same_scheme(laplacian.gradient, gradient))
+    g_own = fv::gradient(p, laplacian.gradient);
+  const std::vector<Vec3> &g = g_own.empty() ? grad_p : g_own;
   for (std::size_t i = 0; i < faces.size(); ++i) {
     const Index f = faces[i], o = m.owner(f), n = fv->nbr(f);
     const double w = fv->weight(f);

@@ -10,6 +10,10 @@ namespace {
 
 std::size_t uz(Index i) { return static_cast<std::size_t>(i); }
 
+bool same_scheme(const fv::GradientScheme &a, const fv::GradientScheme &b) {
+  return a.method == b.method && a.limiter == b.limiter && a.k == b.k;
+}
+
 } // namespace
 
 std::pair<double, int> IncompressibleSolver::Impl::pressure_corrector(double relax_p,
@@ -72,14 +76,24 @@ std::pair<double, int> IncompressibleSolver::Impl::pressure_corrector(double rel
   std::vector<double> p_start(p.values().begin(), p.values().begin() + static_cast<long>(nc));
   double res0 = 0.0;
   int iters = 0;
-  std::vector<Vec3> gcorr;
+  // ∇p of the explicit non-orthogonal part: on the first pass p is the p of grad_p (momentum
+  // predictor or previous corrector), so with equal schemes that gradient is reused.
+  std::vector<Vec3> gcorr_own;
+  const std::vector<Vec3> *gc = &gcorr_own;
+  const bool reuse_grad = same_scheme(laplacian.gradient, gradient);
   const int n_passes = orthogonal ? 1 : settings.n_nonorth_correctors + 1;
   for (int pass = 0; pass < n_passes; ++pass) {
     // Right side: Σ_f (V/A)_f (∇p)_f·k_f − Σ_f F*_f (the negated balance, explicit part).
     for (std::size_t c = 0; c < nc; ++c)
       b_work[c] = b_base[c] - div_flux[c];
     if (!orthogonal) {
-      gcorr = fv::gradient(p, laplacian.gradient);
+      if (pass == 0 && reuse_grad) {
+        gc = &grad_p;
+      } else {
+        gcorr_own = fv::gradient(p, laplacian.gradient);
+        gc = &gcorr_own;
+      }
+      const auto &gcorr = *gc;
       for (std::size_t i = 0; i < faces.size(); ++i) {
         const Index f = faces[i], o = m.owner(f), n = fv->nbr(f);
         const double w = fv->weight(f);
@@ -117,6 +131,7 @@ std::pair<double, int> IncompressibleSolver::Impl::pressure_corrector(double rel
     p.correct_boundary_conditions(p.time());
   }
   // Conservative flux F = F* − (V/A)_f (∇p)_f·S with the same discrete operator as the matrix.
+  const auto &gcorr = *gc;
   for (std::size_t i = 0; i < faces.size(); ++i) {
     const Index f = faces[i], o = m.owner(f), n = fv->nbr(f);
     const double coef = rau_face[uz(f)] * m.face_area_magnitude(f) * fv->delta_coeff(f);
