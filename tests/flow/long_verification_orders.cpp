@@ -37,6 +37,14 @@ TEST(KovasznayOrderLong, Polyhedral) {
   expect_orders(levels, {.u_l2 = 1.6, .u_linf = 1.6, .p_l2 = 1.0});
 }
 
+// The same checkerboard one cell thick (self-similar under refinement; 480 → 7 680 cells).
+TEST(KovasznayOrderLong, PolyhedralSlab) {
+  const auto levels = kovasznay_sequence(
+      {.kind = MeshKind::polyhedral_slab, .gradient = "gauss_skew_corrected"}, {4, 8, 16});
+  report("kovasznay polyhedral_slab simple gauss_skew_corrected (long)", levels);
+  expect_orders(levels, {.u_l2 = 1.6, .u_linf = 1.6, .p_l2 = 1.0});
+}
+
 TEST(TaylorGreenOrderLong, SpaceTriangles) {
   const auto levels =
       taylor_green_space({.kind = MeshKind::triangles, .dt = 0.005, .t_end = 0.1}, {16, 32, 64});

@@ -17,7 +17,10 @@ enum class MeshKind {
   distorted,  ///< hexahedra with random interior point motion (±0.15 of the local edge)
   triangles,  ///< prisms: each quad split along its diagonal
   polyhedral, ///< checkerboard of split-hex quads and 12-/24-face polyhedra
-  wavy        ///< hexahedra under a smooth sinusoidal map (skewed, non-orthogonal, smooth)
+  wavy,       ///< hexahedra under a smooth sinusoidal map (skewed, non-orthogonal, smooth)
+  /// one cell thick checkerboard: 2×2×1 split quads and whole 16-face cells with a hanging node
+  /// mid-side (the polyhedral kind splits in z too, so its cells change shape with the level)
+  polyhedral_slab
 };
 
 inline const char *to_string(MeshKind k) {
@@ -32,6 +35,8 @@ inline const char *to_string(MeshKind k) {
     return "polyhedral";
   case MeshKind::wavy:
     return "wavy";
+  case MeshKind::polyhedral_slab:
+    return "polyhedral_slab";
   }
   return "?";
 }
@@ -62,6 +67,8 @@ inline mesh::PolyMesh rectangle_mesh(MeshKind kind, const Vec3 &lo, const Vec3 &
     return mesh::box_mesh(a, b, {nx, ny, 1}, mesh::CellKind::prisms, uniform, true);
   case MeshKind::polyhedral:
     return with_empty_z(mesh::checkerboard_polyhedral_box(a, b, {nx, ny, 1}));
+  case MeshKind::polyhedral_slab:
+    return with_empty_z(mesh::checkerboard_polyhedral_slab(a, b, {nx, ny}));
   case MeshKind::wavy: {
     // x' = x + 0.06 L sin 2πξ sin 2πη (both components, L the side length): fixes the sides,
     // shears cells by up to 0.38 rad, the same map on every level (smooth refinement).
