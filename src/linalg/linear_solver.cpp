@@ -261,7 +261,14 @@ struct LinearSolver::Impl {
                            {"pc_hypre_boomeramg_interp_type", "ext+i"},
                            {"pc_hypre_boomeramg_strong_threshold", "0.5"},
                            {"pc_hypre_boomeramg_P_max", "4"},
-                           {"pc_hypre_boomeramg_agg_nl", "1"}});
+                           {"pc_hypre_boomeramg_agg_nl", "1"},
+                           // One forward hybrid Gauss-Seidel sweep down and one backward sweep
+                           // up (a symmetric V-cycle, so CG stays valid) instead of PETSc's
+                           // default symmetric sweep on both legs: half the relaxation work for
+                           // ~10 % more CG iterations; -13 % CPU per SIMPLE iteration on
+                           // pitzDaily 3-D (docs/flow-performance.md).
+                           {"pc_hypre_boomeramg_relax_type_down", "SOR/Jacobi"},
+                           {"pc_hypre_boomeramg_relax_type_up", "backward-SOR/Jacobi"}});
     } else if (o.preconditioner == "gamg") {
       check(PCSetType(pc, PCGAMG), "PCSetType");
       // Plain aggregation with symmetric SOR smoothing (like OpenFOAM's GAMG):
