@@ -87,20 +87,13 @@ IncompressibleSolver::Impl::Impl(const fv::FvMesh &mesh, double nu_in,
     solve_component[uz(k)] = !(mesh.global_sum(n_empty) > 0.0 && mesh.global_sum(n_off) == 0.0);
   }
   const auto faces = mesh.coupled_faces();
-  skew.assign(faces.size(), Vec3::Zero());
   double max_skew = 0.0;
   for (std::size_t i = 0; i < faces.size(); ++i) {
     const Index f = faces[i];
-    const Vec3 &xp = m.cell_centre(m.owner(f));
-    const Vec3 d = m.cell_centre(mesh.nbr(f)) - xp;
-    const Vec3 &sf = m.face_area(f);
-    const Vec3 x_cross = xp + d * ((m.face_centre(f) - xp).dot(sf) / d.dot(sf));
-    skew[i] = m.face_centre(f) - x_cross;
+    const Vec3 d = m.cell_centre(mesh.nbr(f)) - m.cell_centre(m.owner(f));
     max_skew = std::max(max_skew, skew[i].norm() / d.norm());
   }
   skewed = settings.skewness_correction && mesh.global_sum(max_skew > 1e-8 ? 1.0 : 0.0) > 0.0;
-  if (!skewed)
-    std::vector<Vec3>().swap(skew); // only the skewness correction reads it
   const auto nt = uz(mesh.n_total_cells());
   face_kind.assign(uz(m.n_boundary_faces()), detail::FaceFluxKind::none);
   u_prev.assign(nt, Vec3::Zero());
@@ -117,6 +110,16 @@ IncompressibleSolver::Impl::Impl(const fv::FvMesh &mesh, double nu_in,
   b_work.assign(uz(m.n_cells()), 0.0);
   x_work.assign(uz(m.n_cells()), 0.0);
   find_reference_cell();
+}
+
+Vec3 IncompressibleSolver::Impl::SkewVectors::operator[](std::size_t i) const {
+  const auto &m = fv->mesh();
+  const Index f = fv->coupled_faces()[i];
+  const Vec3 &xp = m.cell_centre(m.owner(f));
+  const Vec3 d = m.cell_centre(fv->nbr(f)) - xp;
+  const Vec3 &sf = m.face_area(f);
+  const Vec3 x_cross = xp + d * ((m.face_centre(f) - xp).dot(sf) / d.dot(sf));
+  return m.face_centre(f) - x_cross;
 }
 
 void IncompressibleSolver::Impl::find_reference_cell() {

@@ -27,8 +27,13 @@ struct IncompressibleSolver::Impl {
   bool steady;
   bool orthogonal = true; ///< no non-orthogonal correction anywhere (skips its gradients)
   std::array<bool, 3> solve_component{true, true, true}; ///< false: empty direction (2-D)
-  bool skewed = false;    ///< some face centre is off the line between its cells
-  std::vector<Vec3> skew; ///< x_f − x_f' per coupled face, x_f' on the line PN [m]
+  bool skewed = false; ///< some face centre is off the line between its cells
+  /// x_f − x_f' per coupled face (index i into coupled_faces()), x_f' where the line PN crosses
+  /// the face [m]: recomputed from the geometry at each access (skew[i]), not stored.
+  struct SkewVectors {
+    const fv::FvMesh *fv;
+    Vec3 operator[](std::size_t i) const;
+  } skew{fv};
 
   // Fields and fluxes.
   fv::FaceScalars flux, flux_prev;
