@@ -66,7 +66,7 @@ std::pair<double, int> IncompressibleSolver::Impl::momentum(double alpha, bool s
   u_eqn_store.reset();
   u_eqn_store = std::make_unique<fv::FvMatrix<Vec3>>(fvm::div(flux, u, *convection, gradient));
   auto &eqn = *u_eqn_store;
-  accumulate(eqn, fvm::laplacian(nu, u, laplacian), -1.0);
+  fvm::add_laplacian(eqn, -nu, laplacian); // − ∫ ν ∇²u dV, into eqn (no second matrix)
   // Relaxation of the whole A_P = diag + mean(boundary diag) of the steady part:
   // A ← A/α, b += (1 − α)/α A u_prev, so that V/A scales exactly with α (consistent
   // Rhie–Chow, see docs/flow-methods.md).

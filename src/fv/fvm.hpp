@@ -38,6 +38,10 @@ using fv::VolField;
 template <class T>
 [[nodiscard]] FvMatrix<T> laplacian(double gamma, VolField<T> &psi,
                                     const fv::LaplacianScheme &scheme = {});
+/// a += ∫ ∇·(Γ ∇ψ) dV for the matrix's own field ψ = a.psi(), Γ constant (Γ < 0 subtracts the
+/// term): the same coefficients as laplacian(), added face by face without a second matrix.
+template <class T>
+void add_laplacian(FvMatrix<T> &a, double gamma, const fv::LaplacianScheme &scheme = {});
 /// ∫ ∇·(Γ ∇ψ) dV with Γ_f per face (all faces).
 template <class T>
 [[nodiscard]] FvMatrix<T> laplacian(const std::vector<double> &gamma_faces, VolField<T> &psi,

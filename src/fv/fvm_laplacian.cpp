@@ -37,12 +37,12 @@ std::size_t uz(Index i) { return static_cast<std::size_t>(i); }
 double magnitude(double v) { return std::abs(v); }
 double magnitude(const Vec3 &v) { return v.norm(); }
 
+/// Adds the laplacian's coefficients and sources to `a` (face by face, no temporary matrix).
 template <class T>
-FvMatrix<T> laplacian_impl(const std::function<double(Index)> &gamma, VolField<T> &psi,
-                           const fv::LaplacianScheme &scheme) {
+void laplacian_impl(FvMatrix<T> &a, const std::function<double(Index)> &gamma, VolField<T> &psi,
+                    const fv::LaplacianScheme &scheme) {
   const auto &fv = psi.fv_mesh();
   const auto &m = fv.mesh();
-  FvMatrix<T> a(psi);
   const bool correct = scheme.correction != fv::LaplacianScheme::Correction::uncorrected;
   std::vector<fv::Gradient<T>> g;
   if (correct)
@@ -90,14 +90,22 @@ FvMatrix<T> laplacian_impl(const std::function<double(Index)> &gamma, VolField<T
       }
     }
   }
-  return a;
 }
 
 } // namespace
 
 template <class T>
 FvMatrix<T> laplacian(double gamma, VolField<T> &psi, const fv::LaplacianScheme &scheme) {
-  return laplacian_impl<T>([gamma](Index) { return gamma; }, psi, scheme);
+  FvMatrix<T> a(psi);
+  laplacian_impl<T>(
+      a, [gamma](Index) { return gamma; }, psi, scheme);
+  return a;
+}
+
+template <class T>
+void add_laplacian(FvMatrix<T> &a, double gamma, const fv::LaplacianScheme &scheme) {
+  laplacian_impl<T>(
+      a, [gamma](Index) { return gamma; }, a.psi(), scheme);
 }
 
 template <class T>
@@ -106,11 +114,16 @@ FvMatrix<T> laplacian(const std::vector<double> &gamma_faces, VolField<T> &psi,
   if (gamma_faces.size() != static_cast<std::size_t>(psi.fv_mesh().mesh().n_faces())) {
     throw RunError("fvm::laplacian: face diffusivity has the wrong size");
   }
-  return laplacian_impl<T>([&gamma_faces](Index f) { return gamma_faces[uz(f)]; }, psi, scheme);
+  FvMatrix<T> a(psi);
+  laplacian_impl<T>(
+      a, [&gamma_faces](Index f) { return gamma_faces[uz(f)]; }, psi, scheme);
+  return a;
 }
 
 template FvMatrix<double> laplacian(double, VolField<double> &, const fv::LaplacianScheme &);
 template FvMatrix<Vec3> laplacian(double, VolField<Vec3> &, const fv::LaplacianScheme &);
+template void add_laplacian(FvMatrix<double> &, double, const fv::LaplacianScheme &);
+template void add_laplacian(FvMatrix<Vec3> &, double, const fv::LaplacianScheme &);
 template FvMatrix<double> laplacian(const std::vector<double> &, VolField<double> &,
                                     const fv::LaplacianScheme &);
 template FvMatrix<Vec3> laplacian(const std::vector<double> &, VolField<Vec3> &,

@@ -8,8 +8,7 @@ template <class T>
 VolField<T>::VolField(const FvMesh &fv, std::string name, T initial)
     : fv_(&fv), name_(std::move(name)), values_(uz(fv.n_total_cells()), initial),
       conditions_(fv.mesh().patches().size()), coeffs_(uz(fv.mesh().n_boundary_faces())),
-      face_values_(uz(fv.mesh().n_boundary_faces()), initial),
-      ddt0_(uz(fv.n_total_cells()), FieldTraits<T>::zero()) {
+      face_values_(uz(fv.mesh().n_boundary_faces()), initial) {
   // Faces of "empty" patches keep these coefficients (zero gradient) for the field's lifetime.
   const auto &m = fv.mesh();
   for (Index p = 0; p < static_cast<Index>(m.patches().size()); ++p) {

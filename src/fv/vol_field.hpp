@@ -51,8 +51,13 @@ public:
   /// φ^o (level 1) or φ^oo (level 2); falls back to the newest stored level.
   [[nodiscard]] const std::vector<T> &old_time(int level) const;
   [[nodiscard]] int n_old_levels() const { return n_old_; }
-  /// Time derivative of the previous step for Crank–Nicolson (zero before the first step).
-  [[nodiscard]] std::vector<T> &ddt0() { return ddt0_; }
+  /// Time derivative of the previous step for Crank–Nicolson (zero before the first step;
+  /// allocated on first use, so steady and BDF runs do not carry it).
+  [[nodiscard]] std::vector<T> &ddt0() {
+    if (ddt0_.empty())
+      ddt0_.assign(values_.size(), FieldTraits<T>::zero());
+    return ddt0_;
+  }
   /// Time step for which ddt0() was last brought up to date.
   [[nodiscard]] int ddt0_step() const { return ddt0_step_; }
   void set_ddt0_step(int step) { ddt0_step_ = step; }
