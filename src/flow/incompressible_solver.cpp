@@ -50,6 +50,11 @@ double checked_nu(double nu) {
   return nu;
 }
 
+/// "auto" starts as plain Gauss; the constructor switches skewed meshes to the corrected form.
+std::string plain_if_auto(const std::string &gradient) {
+  return gradient == "auto" ? "gauss_linear" : gradient;
+}
+
 } // namespace
 
 IncompressibleSolver::Impl::Impl(const fv::FvMesh &mesh, double nu_in,
@@ -60,8 +65,8 @@ IncompressibleSolver::Impl::Impl(const fv::FvMesh &mesh, double nu_in,
       steady(is_steady_algorithm(settings.algorithm)), flux(uz(mesh.mesh().n_faces()), 0.0),
       flux_prev(flux), flux_old(steady ? fv::FaceScalars() : flux), flux_old_old(flux_old),
       u(mesh, "U"), p(mesh, "p"), convection(fv::make_convection_scheme(settings.convection)),
-      gradient(fv::GradientScheme::parse(settings.gradient)),
-      laplacian(fv::LaplacianScheme::parse(settings.laplacian, settings.gradient)),
+      gradient(fv::GradientScheme::parse(plain_if_auto(settings.gradient))),
+      laplacian(fv::LaplacianScheme::parse(settings.laplacian, plain_if_auto(settings.gradient))),
       u_solver(settings.momentum_solver), p_solver(settings.pressure_solver),
       u_matrix(mesh.pattern()), p_matrix(mesh.pattern()) {
   detail::set_flow_conditions(mesh, boundaries, flux, u, p);
@@ -93,7 +98,12 @@ IncompressibleSolver::Impl::Impl(const fv::FvMesh &mesh, double nu_in,
     const Vec3 d = m.cell_centre(mesh.nbr(f)) - m.cell_centre(m.owner(f));
     max_skew = std::max(max_skew, skew[i].norm() / d.norm());
   }
-  skewed = settings.skewness_correction && mesh.global_sum(max_skew > 1e-8 ? 1.0 : 0.0) > 0.0;
+  const bool mesh_skewed = mesh.global_sum(max_skew > 1e-8 ? 1.0 : 0.0) > 0.0;
+  skewed = settings.skewness_correction && mesh_skewed;
+  if (settings.gradient == "auto" && mesh_skewed) {
+    gradient = fv::GradientScheme::parse("gauss_skew_corrected");
+    laplacian.gradient = gradient;
+  }
   const auto nt = uz(mesh.n_total_cells());
   face_kind.assign(uz(m.n_boundary_faces()), detail::FaceFluxKind::none);
   u_prev.assign(nt, Vec3::Zero());

@@ -34,8 +34,10 @@ struct SolverSettings {
   double relax_u = 0.7;             ///< SIMPLE momentum relaxation (PIMPLE: on all but last outer)
   double relax_p = 0.3;             ///< SIMPLE pressure relaxation (SIMPLEC: 1 is fine)
   std::string convection = "linear_upwind"; ///< fv convection scheme name (deferred correction)
-  std::string gradient = "gauss_linear";    ///< fv gradient scheme name
-  std::string laplacian = "corrected";      ///< fv laplacian scheme name
+  /// fv gradient scheme name, or "auto": gauss_skew_corrected where some face centre is off the
+  /// line between its cells (plain Gauss is O(1) wrong there), gauss_linear otherwise.
+  std::string gradient = "gauss_linear";
+  std::string laplacian = "corrected"; ///< fv laplacian scheme name
   linalg::SolverOptions momentum_solver = linalg::SolverOptions::asymmetric_default();
   linalg::SolverOptions pressure_solver = linalg::SolverOptions::symmetric_default();
   /// Closed domains (no pressure-fixing patch): p = reference_pressure at the cell nearest to

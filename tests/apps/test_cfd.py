@@ -213,6 +213,13 @@ type = "no_slip_wall"
         self.assertEqual(result.returncode, 2)
         self.assertIn("--set: solver.convection: ", result.stderr)
 
+    def test_steady_tolerance_below_the_linear_tolerance_is_refused(self):
+        # The initial residuals floor at the linear solvers' tolerance: such a run never stops.
+        case, err = self.check(self.BASE + "[solver]\ntolerance = 1e-8\n"
+                               "[solvers.p]\ntolerance = 1e-6\n")
+        self.assertIn(f"vtank: error: {case}:15: solver.tolerance: steady tolerance 1e-08 is "
+                      "below [solvers.p] tolerance 1e-06", err)
+
 
 if __name__ == "__main__":
     unittest.main()

@@ -111,6 +111,29 @@ void parse_linear_solvers(const config::Table &root, RunSettings &run, toml::tab
   }
 }
 
+/// A steady run stops when the initial residuals of u and p fall below solver.tolerance; each
+/// linear solve leaves its residual just under its own tolerance, so the next initial residual
+/// floors there and a smaller solver.tolerance could never be met.
+void check_steady_tolerance(const config::Table &root, const RunSettings &run) {
+  if (run.algorithm != "simple" && run.algorithm != "simplec")
+    return;
+  for (const auto &[name, options] :
+       {std::pair<const char *, const linalg::SolverOptions &>{"p", run.pressure_solver},
+        {"U", run.momentum_solver}}) {
+    if (run.tolerance < options.tolerance) {
+      const std::string msg = "steady tolerance " + config::format_number(run.tolerance) +
+                              " is below [solvers." + name + "] tolerance " +
+                              config::format_number(options.tolerance) +
+                              ": the initial residuals cannot fall below the linear solver's "
+                              "tolerance, so the run could never converge (lower solvers." +
+                              name + ".tolerance)";
+      if (root.contains("solver"))
+        root.table("solver").fail("tolerance", msg);
+      root.fail("solver", msg);
+    }
+  }
+}
+
 template <class Entry, class Extra>
 std::vector<Entry> parse_entries(const config::Table &root, const std::string &key,
                                  const config::Schema<Entry> &schema, const std::string &list_key,
@@ -200,6 +223,7 @@ CfdCase parse_cfd_case(const config::Table &root, toml::table *resolved) {
                                    .describe();
   }
   parse_linear_solvers(root, c.run, resolved);
+  check_steady_tolerance(root, c.run);
   c.forces = parse_entries(
       root, "forces", detail::forces_schema(), "patches", resolved,
       [](ForceEntry &e, const config::Table &t) { e.patches = read_strings(t, "patches"); });

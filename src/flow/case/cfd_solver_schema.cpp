@@ -76,8 +76,10 @@ config::Schema<RunSettings> solver_schema() {
       .defaults(d.convection)
       .doc("convection scheme of u (`vtank doc cfd` lists them), deferred correction to upwind");
   s.text("gradient", &R::gradient)
-      .defaults(d.gradient)
-      .doc("gradient scheme: gauss_linear, least_squares, cell_limited <method> <k>, ...");
+      .defaults(std::string("auto"))
+      .doc("gradient scheme: auto (gauss_skew_corrected on meshes with skewed faces, else "
+           "gauss_linear), gauss_linear, gauss_skew_corrected, least_squares, cell_limited "
+           "<method> <k>, ...");
   s.text("laplacian", &R::laplacian)
       .defaults(d.laplacian)
       .doc("laplacian scheme: corrected, uncorrected, limited <ψ>");
@@ -92,8 +94,9 @@ config::Schema<RunSettings> solver_schema() {
       .doc("closed domains: kinematic pressure at reference_point");
   s.check([](const R &r, const config::Table &t) {
     at_key(t, "convection", [&] { (void)fv::make_convection_scheme(r.convection); });
-    at_key(t, "gradient", [&] { (void)fv::GradientScheme::parse(r.gradient); });
-    at_key(t, "laplacian", [&] { (void)fv::LaplacianScheme::parse(r.laplacian, r.gradient); });
+    const std::string gradient = r.gradient == "auto" ? "gauss_linear" : r.gradient;
+    at_key(t, "gradient", [&] { (void)fv::GradientScheme::parse(gradient); });
+    at_key(t, "laplacian", [&] { (void)fv::LaplacianScheme::parse(r.laplacian, gradient); });
     const bool steady = r.algorithm == "simple" || r.algorithm == "simplec";
     const std::string why = "by a " + std::string(steady ? "steady" : "transient") +
                             " algorithm ('" + r.algorithm + "')";
