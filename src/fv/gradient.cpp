@@ -33,15 +33,29 @@ void for_each_partner(const FvMesh &fv, Index f, std::span<const double> cells,
   }
 }
 
-void gauss_linear(const FvMesh &fv, std::span<const double> cells, std::span<const double> boundary,
-                  std::vector<Vec3> &g) {
+/// Intersection x_f' = w x_P + (1 − w) x_N of the line PN with the face plane: the point where
+/// the linear interpolant w φ_P + (1 − w) φ_N is exact for linear φ. Returns x_f − x_f' [m].
+Vec3 skew_vector(const FvMesh &fv, Index f) {
   const auto &m = fv.mesh();
+  const double w = fv.weight(f);
+  return m.face_centre(f) - (w * m.cell_centre(m.owner(f)) + (1.0 - w) * m.cell_centre(fv.nbr(f)));
+}
+
+/// Gauss sum g = Σ_f φ_f S_f / V with linear face values φ_f = w φ_P + (1 − w) φ_N; with
+/// least-squares cell gradients `ls` (halos included; empty: none) the face value is moved from
+/// x_f' to the face centre, + (w ∇φ_P + (1 − w) ∇φ_N)·(x_f − x_f') (gauss_skew_corrected).
+void gauss_sum(const FvMesh &fv, std::span<const double> cells, std::span<const double> boundary,
+               std::span<const Vec3> ls, std::vector<Vec3> &g) {
+  const auto &m = fv.mesh();
+  const bool corrected = !ls.empty();
   for (Index f = 0; f < m.n_faces(); ++f) {
     const Index o = m.owner(f), n = fv.nbr(f);
     double phi_f = 0.0;
     if (n >= 0) {
       const double w = fv.weight(f);
       phi_f = w * cells[uz(o)] + (1.0 - w) * cells[uz(n)];
+      if (corrected)
+        phi_f += (w * ls[uz(o)] + (1.0 - w) * ls[uz(n)]).dot(skew_vector(fv, f));
     } else {
       phi_f = boundary[uz(f - m.n_internal_faces())];
     }
@@ -54,12 +68,9 @@ void gauss_linear(const FvMesh &fv, std::span<const double> cells, std::span<con
     g[uz(c)] /= m.cell_volume(c);
 }
 
-/// Intersection x_f' = w x_P + (1 − w) x_N of the line PN with the face plane: the point where
-/// the linear interpolant w φ_P + (1 − w) φ_N is exact for linear φ. Returns x_f − x_f' [m].
-Vec3 skew_vector(const FvMesh &fv, Index f) {
-  const auto &m = fv.mesh();
-  const double w = fv.weight(f);
-  return m.face_centre(f) - (w * m.cell_centre(m.owner(f)) + (1.0 - w) * m.cell_centre(fv.nbr(f)));
+void gauss_linear(const FvMesh &fv, std::span<const double> cells, std::span<const double> boundary,
+                  std::vector<Vec3> &g) {
+  gauss_sum(fv, cells, boundary, {}, g);
 }
 
 void least_squares(const FvMesh &fv, std::span<const double> cells,
@@ -72,27 +83,10 @@ void least_squares(const FvMesh &fv, std::span<const double> cells,
 /// (plain Gauss linear has an O(1) error there).
 void gauss_skew_corrected(const FvMesh &fv, std::span<const double> cells,
                           std::span<const double> boundary, std::vector<Vec3> &g) {
-  const auto &m = fv.mesh();
   std::vector<Vec3> ls(g.size(), Vec3::Zero());
   least_squares(fv, cells, boundary, ls);
   fv.exchange(std::span<double>(ls.data()->data(), ls.size() * 3), 3);
-  for (Index f = 0; f < m.n_faces(); ++f) {
-    const Index o = m.owner(f), n = fv.nbr(f);
-    double phi_f = 0.0;
-    if (n >= 0) {
-      const double w = fv.weight(f);
-      phi_f = w * cells[uz(o)] + (1.0 - w) * cells[uz(n)] +
-              (w * ls[uz(o)] + (1.0 - w) * ls[uz(n)]).dot(skew_vector(fv, f));
-    } else {
-      phi_f = boundary[uz(f - m.n_internal_faces())];
-    }
-    const Vec3 flux = phi_f * m.face_area(f);
-    g[uz(o)] += flux;
-    if (n >= 0 && n < m.n_cells())
-      g[uz(n)] -= flux;
-  }
-  for (Index c = 0; c < m.n_cells(); ++c)
-    g[uz(c)] /= m.cell_volume(c);
+  gauss_sum(fv, cells, boundary, ls, g);
 }
 
 void least_squares(const FvMesh &fv, std::span<const double> cells,
