@@ -185,19 +185,12 @@ EOT
 # Runs a command with each output line prefixed by the wall clock (s since the epoch).
 foam_stamped() { "$@" 2>&1 | while IFS= read -r line; do printf '%s %s\n' "$EPOCHREALTIME" "$line"; done; }
 
-# simpleFoam laminar DFG 2D-1 (Re 20: Um 0.3 m/s, nu 1e-3) on vtank's dfg_cylinder_2d(LEVEL)
-# written by flow_mesh_export (depth 0.1 m); central differencing, SIMPLEC, converged at 1e-8
-# residuals; forceCoeffs (C = 2F/(rho Ubar² D depth), Ubar = 0.2) and p at the cylinder's
-# front and back points (cellPoint interpolation).
-foam_dfg_2d1() {
-  local case=$1 level=$2 export_exe=$3
-  mkdir -p "$case/system" "$case/constant" "$case/0"
-  "$export_exe" dfg "$level" "$case" 0.1 > "$case/log.export"
-  foam_nu "$case" 1e-03
-  foam_laminar "$case"
-  foam_control "$case" simpleFoam 30000 1 30000
-  local inlet
-  inlet=$(python3 "$(dirname "${BASH_SOURCE[0]}")/dfg_inlet.py" "$case" 0.3)
+# U and p of the DFG channel on vtank's dfg_cylinder_2d cells: parabolic inflow of peak speed
+# U_MAX (cell values from dfg_inlet.py), zero-gradient outflow velocity at p = 0, no-slip walls.
+#   foam_dfg_fields CASE U_MAX
+foam_dfg_fields() {
+  local case=$1 inlet
+  inlet=$(python3 "$(dirname "${BASH_SOURCE[0]}")/dfg_inlet.py" "$case" "$2")
   { foam_header volVectorField U; cat <<EOT
 dimensions [0 1 -1 0 0 0 0]; internalField uniform (0 0 0);
 boundaryField {
@@ -220,6 +213,20 @@ boundaryField {
 }
 EOT
   } > "$case/0/p"
+}
+
+# simpleFoam laminar DFG 2D-1 (Re 20: Um 0.3 m/s, nu 1e-3) on vtank's dfg_cylinder_2d(LEVEL)
+# written by flow_mesh_export (depth 0.1 m); central differencing, SIMPLEC, converged at 1e-8
+# residuals; forceCoeffs (C = 2F/(rho Ubar² D depth), Ubar = 0.2) and p at the cylinder's
+# front and back points (cellPoint interpolation).
+foam_dfg_2d1() {
+  local case=$1 level=$2 export_exe=$3
+  mkdir -p "$case/system" "$case/constant" "$case/0"
+  "$export_exe" dfg "$level" "$case" 0.1 > "$case/log.export"
+  foam_nu "$case" 1e-03
+  foam_laminar "$case"
+  foam_control "$case" simpleFoam 30000 1 30000
+  foam_dfg_fields "$case" 0.3
   { foam_header dictionary fvSchemes; cat <<EOT
 ddtSchemes { default steadyState; }
 gradSchemes { default Gauss linear; }

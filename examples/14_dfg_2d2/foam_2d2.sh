@@ -17,29 +17,7 @@ mkdir -p "$case/system" "$case/constant" "$case/0"
 foam_nu "$case" 1e-03
 foam_laminar "$case"
 foam_control "$case" pimpleFoam "$end" "$dt" 1000000
-inlet=$(python3 "$bench/dfg_inlet.py" "$case" 1.5)
-{ foam_header volVectorField U; cat <<EOT
-dimensions [0 1 -1 0 0 0 0]; internalField uniform (0 0 0);
-boundaryField {
-  inlet { type fixedValue; value $inlet; }
-  outlet { type zeroGradient; }
-  walls { type noSlip; }
-  cylinder { type noSlip; }
-  frontAndBack { type empty; }
-}
-EOT
-} > "$case/0/U"
-{ foam_header volScalarField p; cat <<EOT
-dimensions [0 2 -2 0 0 0 0]; internalField uniform 0;
-boundaryField {
-  inlet { type zeroGradient; }
-  outlet { type fixedValue; value uniform 0; }
-  walls { type zeroGradient; }
-  cylinder { type zeroGradient; }
-  frontAndBack { type empty; }
-}
-EOT
-} > "$case/0/p"
+foam_dfg_fields "$case" 1.5
 { foam_header dictionary fvSchemes; cat <<EOT
 ddtSchemes { default backward; }
 gradSchemes { default Gauss linear; }
