@@ -123,13 +123,7 @@ IncompressibleSolver::Impl::Impl(const fv::FvMesh &mesh, double nu_in,
 }
 
 Vec3 IncompressibleSolver::Impl::SkewVectors::operator[](std::size_t i) const {
-  const auto &m = fv->mesh();
-  const Index f = fv->coupled_faces()[i];
-  const Vec3 &xp = m.cell_centre(m.owner(f));
-  const Vec3 d = m.cell_centre(fv->nbr(f)) - xp;
-  const Vec3 &sf = m.face_area(f);
-  const Vec3 x_cross = xp + d * ((m.face_centre(f) - xp).dot(sf) / d.dot(sf));
-  return m.face_centre(f) - x_cross;
+  return fv->skew(fv->coupled_faces()[i]);
 }
 
 void IncompressibleSolver::Impl::find_reference_cell() {

@@ -43,6 +43,13 @@ public:
     const Vec3 d = delta(f);
     return s - d * (s.squaredNorm() / d.dot(s));
   }
+  /// Skewness vector x_f − x_f' of a coupled face: x_f' = w x_P + (1 − w) x_N is where the line
+  /// PN crosses the face plane, the point at which linear interpolation is exact [m].
+  [[nodiscard]] Vec3 skew(Index f) const {
+    const double w = weight(f);
+    return mesh_->face_centre(f) -
+           (w * mesh_->cell_centre(mesh_->owner(f)) + (1.0 - w) * mesh_->cell_centre(nbr(f)));
+  }
   [[nodiscard]] Vec3 normal(Index f) const {
     return mesh_->face_area(f) / mesh_->face_area_magnitude(f);
   }

@@ -33,14 +33,6 @@ void for_each_partner(const FvMesh &fv, Index f, std::span<const double> cells,
   }
 }
 
-/// Intersection x_f' = w x_P + (1 − w) x_N of the line PN with the face plane: the point where
-/// the linear interpolant w φ_P + (1 − w) φ_N is exact for linear φ. Returns x_f − x_f' [m].
-Vec3 skew_vector(const FvMesh &fv, Index f) {
-  const auto &m = fv.mesh();
-  const double w = fv.weight(f);
-  return m.face_centre(f) - (w * m.cell_centre(m.owner(f)) + (1.0 - w) * m.cell_centre(fv.nbr(f)));
-}
-
 /// Gauss sum g = Σ_f φ_f S_f / V with linear face values φ_f = w φ_P + (1 − w) φ_N; with
 /// least-squares cell gradients `ls` (halos included; empty: none) the face value is moved from
 /// x_f' to the face centre, + (w ∇φ_P + (1 − w) ∇φ_N)·(x_f − x_f') (gauss_skew_corrected).
@@ -55,7 +47,7 @@ void gauss_sum(const FvMesh &fv, std::span<const double> cells, std::span<const 
       const double w = fv.weight(f);
       phi_f = w * cells[uz(o)] + (1.0 - w) * cells[uz(n)];
       if (corrected)
-        phi_f += (w * ls[uz(o)] + (1.0 - w) * ls[uz(n)]).dot(skew_vector(fv, f));
+        phi_f += (w * ls[uz(o)] + (1.0 - w) * ls[uz(n)]).dot(fv.skew(f));
     } else {
       phi_f = boundary[uz(f - m.n_internal_faces())];
     }
@@ -231,7 +223,7 @@ std::vector<Mat3> gauss_skew_corrected_vector(const FvMesh &fv, std::span<const 
     if (n >= 0) {
       const double w = fv.weight(f);
       phi_f = w * cells[uz(o)] + (1.0 - w) * cells[uz(n)] +
-              (w * ls[uz(o)] + (1.0 - w) * ls[uz(n)]) * skew_vector(fv, f);
+              (w * ls[uz(o)] + (1.0 - w) * ls[uz(n)]) * fv.skew(f);
     } else {
       phi_f = boundary[uz(f - m.n_internal_faces())];
     }
