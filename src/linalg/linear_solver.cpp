@@ -1,6 +1,7 @@
 #include "vtank/linalg/linear_solver.hpp"
 
 #include "vtank/core/error.hpp"
+#include "vtank/linalg/amg_solver.hpp"
 #include "vtank/linalg/petsc_session.hpp"
 #include "vtank/linalg/smooth_solver.hpp"
 
@@ -160,6 +161,7 @@ struct LinearSolver::Impl {
   bool pc_rebuilt = false;  // the last sync asked for a new preconditioner
   Convergence conv;
   SmoothSolver smoother; // solver = "symgs": no PETSc objects at all
+  AmgSolver amg;         // own AMG (cg+amg or amg): no PETSc objects either
 
   ~Impl() { destroy(); }
   void destroy() {
@@ -452,7 +454,7 @@ std::string SolveReport::summary() const {
 LinearSolver::LinearSolver(SolverOptions options)
     : options_(std::move(options)), impl_(std::make_unique<Impl>()) {
   options_.validate();
-  if (options_.solver != "symgs")
+  if (options_.uses_petsc())
     PetscSession::ensure();
 }
 
@@ -468,6 +470,8 @@ SolveReport LinearSolver::solve(const CsrMatrix &m, std::span<const double> b, s
     throw RunError("LinearSolver::solve: vector size mismatch");
   if (options_.solver == "symgs")
     return s.smoother.solve(m, b, x, options_, field);
+  if (options_.solver == "amg" || options_.preconditioner == "amg")
+    return s.amg.solve(m, b, x, options_, field);
   const auto t0 = std::chrono::steady_clock::now();
   if (s.pattern != m.shared_pattern())
     s.create(m.shared_pattern(), options_);

@@ -63,13 +63,13 @@ std::string nearest_name(const std::string &word, const std::vector<std::string>
 }
 
 const std::vector<std::string> &SolverOptions::solver_names() {
-  static const std::vector<std::string> names{"cg", "bicgstab", "gmres", "direct", "symgs"};
+  static const std::vector<std::string> names{"cg", "bicgstab", "gmres", "direct", "symgs", "amg"};
   return names;
 }
 
 const std::vector<std::string> &SolverOptions::preconditioner_names() {
-  static const std::vector<std::string> names{"boomeramg", "gamg",   "bjacobi_ilu",
-                                              "ilu",       "jacobi", "none"};
+  static const std::vector<std::string> names{"boomeramg", "gamg", "bjacobi_ilu", "ilu",
+                                              "jacobi",    "none", "amg"};
   return names;
 }
 
@@ -79,6 +79,9 @@ void SolverOptions::validate(const std::string &key_path) const {
   auto bad = [&](const std::string &key, const std::string &what) {
     throw InputError(SourceLocation{"", 0, key_path + "." + key}, what);
   };
+  if (preconditioner == "amg" && solver != "cg" && solver != "amg" && solver != "symgs")
+    bad("preconditioner", "'amg' (vtank's own aggregation AMG) preconditions solver = cg only "
+                          "(or use solver = amg for V-cycles alone)");
   if (!(tolerance >= 0.0))
     bad("tolerance", "must be >= 0");
   if (!(rel_tol >= 0.0 && rel_tol < 1.0))
@@ -131,6 +134,10 @@ SolverOptions SolverOptions::from_map(const std::map<std::string, std::string> &
   }
   o.validate(key_path);
   return o;
+}
+
+bool SolverOptions::uses_petsc() const {
+  return solver != "symgs" && solver != "amg" && !(solver == "cg" && preconditioner == "amg");
 }
 
 SolverOptions SolverOptions::symmetric_default() { return SolverOptions{}; }

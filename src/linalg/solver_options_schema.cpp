@@ -12,11 +12,13 @@ const config::Schema<SolverOptions> &solver_options_schema() {
         .one_of(O::solver_names())
         .defaults("cg")
         .doc("Krylov method (direct = LU; symgs = symmetric Gauss-Seidel sweeps, no "
-             "preconditioner, like OpenFOAM's smoothSolver)");
+             "preconditioner, like OpenFOAM's smoothSolver; amg = V-cycles of vtank's own "
+             "aggregation AMG alone, like OpenFOAM's GAMG)");
     s.text("preconditioner", &O::preconditioner)
         .one_of(O::preconditioner_names())
         .defaults("boomeramg")
-        .doc("preconditioner (boomeramg = hypre algebraic multigrid)");
+        .doc("preconditioner (boomeramg = hypre algebraic multigrid; amg = vtank's own "
+             "aggregation AMG, with solver = cg, no PETSc)");
     s.number("tolerance", &O::tolerance)
         .non_negative()
         .defaults(1e-6)
@@ -35,7 +37,8 @@ const config::Schema<SolverOptions> &solver_options_schema() {
     s.integer("reuse_preconditioner", &O::reuse_preconditioner)
         .non_negative()
         .defaults(0)
-        .doc("rebuild the preconditioner every N changed matrices (0 or 1: every time)");
+        .doc("rebuild the preconditioner every N changed matrices (0 or 1: every time; amg: "
+             "the aggregates are kept, the coarse matrices always follow the new values)");
     s.check([](const O &o, const config::Table &table) {
       if (o.tolerance == 0.0 && o.rel_tol == 0.0) {
         table.fail("tolerance", "tolerance and rel_tol are both 0: the solve could never stop");

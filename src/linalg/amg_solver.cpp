@@ -1,0 +1,194 @@
+#include "vtank/linalg/amg_solver.hpp"
+
+#include "vtank/core/error.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <string>
+
+namespace vtank::linalg {
+namespace {
+
+void sum_over_ranks(const CsrPattern &p, double *v, int n) {
+  if (!p.is_distributed())
+    return;
+  if (MPI_Allreduce(MPI_IN_PLACE, v, n, MPI_DOUBLE, MPI_SUM, p.layout().comm) != MPI_SUCCESS)
+    throw RunError("AmgSolver: MPI_Allreduce failed");
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+} // namespace
+
+bool is_symmetric(const CsrMatrix &a) {
+  const auto &p = a.pattern();
+  const auto v = a.values();
+  double bad = 0.0;
+  for (Index f = 0; f < p.n_faces(); ++f) {
+    const auto u = p.upper_pos(f), l = p.lower_pos(f);
+    if (u < 0 || l < 0)
+      continue;
+    const double au = v[static_cast<std::size_t>(u)], al = v[static_cast<std::size_t>(l)];
+    if (std::abs(au - al) > 1e-10 * std::max(std::abs(au), std::abs(al)))
+      bad += 1.0;
+  }
+  sum_over_ranks(p, &bad, 1);
+  return bad == 0.0;
+}
+
+double AmgSolver::residual(const CsrMatrix &a, std::span<const double> b) {
+  a.multiply(x_, r_);
+  double s = 0.0;
+  for (std::size_t i = 0; i < r_.size(); ++i) {
+    r_[i] = b[i] - r_[i];
+    s += std::abs(r_[i]);
+  }
+  sum_over_ranks(a.pattern(), &s, 1);
+  return s;
+}
+
+void AmgSolver::prepare(const CsrMatrix &a, const SolverOptions &o, SolveReport &rep) {
+  const bool new_pattern = pattern_ != a.shared_pattern();
+  if (new_pattern) {
+    pattern_ = a.shared_pattern();
+    halo_ = CsrHalo(*pattern_);
+    const auto n = static_cast<std::size_t>(pattern_->n_rows());
+    const auto nh = static_cast<std::size_t>(pattern_->n_halo());
+    x_.assign(n + nh, 0.0);
+    p_.assign(n + nh, 0.0);
+    r_.assign(n, 0.0);
+    z_.assign(n, 0.0);
+    q_.assign(n, 0.0);
+  }
+  const bool changed =
+      new_pattern || amg_.empty() || last_matrix_ != &a || last_state_ != a.state();
+  rep.matrix_updated = changed;
+  if (!changed)
+    return;
+  if (!is_symmetric(a))
+    throw RunError("linear solve for '" + rep.field + "': " + rep.method +
+                   " needs a symmetric matrix (use solver = bicgstab or symgs)");
+  const bool rebuild = new_pattern || amg_.empty() || o.reuse_preconditioner <= 1 ||
+                       ++changes_since_build_ >= o.reuse_preconditioner;
+  if (rebuild) {
+    amg_.build(a);
+    changes_since_build_ = 0;
+  } else {
+    amg_.refresh(a);
+  }
+  rep.preconditioner_rebuilt = rebuild;
+  last_matrix_ = &a;
+  last_state_ = a.state();
+}
+
+SolveReport AmgSolver::solve(const CsrMatrix &a, std::span<const double> b, std::span<double> x,
+                             const SolverOptions &o, std::string_view field) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto n = static_cast<std::size_t>(a.n_rows());
+  if (b.size() < n || x.size() < n)
+    throw RunError("AmgSolver::solve: vector size mismatch");
+  const bool pcg = o.solver != "amg";
+  SolveReport rep;
+  rep.field = std::string(field);
+  rep.method = pcg ? "cg+amg" : "amg";
+  prepare(a, o, rep);
+  const auto &p = a.pattern();
+  std::copy(x.begin(), x.begin() + static_cast<std::ptrdiff_t>(n), x_.begin());
+  halo_.exchange(x_);
+  // OpenFOAM's normalisation Σ|A x − A x̄| + Σ|b − A x̄| (x̄: mean of the initial guess).
+  const auto rp = p.row_ptr();
+  const auto vals = a.values();
+  double sums[4] = {0.0, 0.0, 0.0, 0.0};
+  for (std::size_t i = 0; i < n; ++i)
+    sums[0] += x_[i];
+  sum_over_ranks(p, sums, 1);
+  const double xbar = sums[0] / static_cast<double>(p.n_global_rows());
+  a.multiply(x_, q_);
+  for (std::size_t i = 0; i < n; ++i) {
+    double rowsum = 0.0;
+    for (auto k = rp[i]; k < rp[i + 1]; ++k)
+      rowsum += vals[static_cast<std::size_t>(k)];
+    r_[i] = b[i] - q_[i];
+    sums[1] += std::abs(q_[i] - xbar * rowsum);
+    sums[2] += std::abs(b[i] - xbar * rowsum);
+    sums[3] += std::abs(r_[i]);
+  }
+  sum_over_ranks(p, sums + 1, 3);
+  const double norm_factor = sums[1] + sums[2] + 1e-20;
+  rep.initial_residual = sums[3] / norm_factor;
+  rep.final_residual = rep.initial_residual;
+  if (!std::isfinite(rep.initial_residual))
+    throw RunError("linear solve for '" + rep.field + "': matrix or source is not finite");
+  const auto t1 = std::chrono::steady_clock::now();
+  rep.setup_seconds = std::chrono::duration<double>(t1 - t0).count();
+  auto done = [&](double r, int it) {
+    return it >= o.min_iter && (r < o.tolerance || r < o.rel_tol * rep.initial_residual);
+  };
+  if (done(rep.initial_residual, 0)) {
+    rep.converged = true;
+    rep.reason = "initial residual below tolerance";
+    return rep;
+  }
+  int it = 0;
+  double rz_old = 0.0;
+  rep.reason = "iteration cap reached";
+  while (it < o.max_iter) {
+    amg_.apply(r_, z_);
+    if (!pcg) {
+      for (std::size_t i = 0; i < n; ++i)
+        x_[i] += z_[i];
+      halo_.exchange(x_);
+      ++it;
+      rep.final_residual = residual(a, b) / norm_factor;
+    } else {
+      double rz = 0.0;
+      for (std::size_t i = 0; i < n; ++i)
+        rz += r_[i] * z_[i];
+      sum_over_ranks(p, &rz, 1);
+      const double beta = it == 0 ? 0.0 : rz / rz_old;
+      for (std::size_t i = 0; i < n; ++i)
+        p_[i] = z_[i] + beta * p_[i];
+      halo_.exchange(p_);
+      a.multiply(p_, q_);
+      double pq = 0.0;
+      for (std::size_t i = 0; i < n; ++i)
+        pq += p_[i] * q_[i];
+      sum_over_ranks(p, &pq, 1);
+      if (!(pq > 0.0) || !(rz > 0.0)) {
+        rep.reason = "breakdown (p·Ap or r·z not positive)";
+        break;
+      }
+      const double alpha = rz / pq;
+      double r1 = 0.0;
+      for (std::size_t i = 0; i < n; ++i) {
+        x_[i] += alpha * p_[i];
+        r_[i] -= alpha * q_[i];
+        r1 += std::abs(r_[i]);
+      }
+      sum_over_ranks(p, &r1, 1);
+      rz_old = rz;
+      ++it;
+      rep.final_residual = r1 / norm_factor;
+    }
+    if (!std::isfinite(rep.final_residual))
+      throw RunError("linear solve for '" + rep.field + "' diverged (NaN/Inf), " + rep.method);
+    if (done(rep.final_residual, it)) {
+      rep.reason = "converged";
+      break;
+    }
+  }
+  rep.iterations = it;
+  // The residual of what is returned, computed explicitly.
+  halo_.exchange(x_);
+  rep.final_residual = residual(a, b) / norm_factor;
+  rep.converged =
+      rep.final_residual < o.tolerance || rep.final_residual < o.rel_tol * rep.initial_residual;
+  std::copy(x_.begin(), x_.begin() + static_cast<std::ptrdiff_t>(n), x.begin());
+  rep.solve_seconds = seconds_since(t1);
+  return rep;
+}
+
+} // namespace vtank::linalg
