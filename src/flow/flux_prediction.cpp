@@ -10,10 +10,6 @@ namespace {
 
 std::size_t uz(Index i) { return static_cast<std::size_t>(i); }
 
-bool same_scheme(const fv::GradientScheme &a, const fv::GradientScheme &b) {
-  return a.method == b.method && a.limiter == b.limiter && a.k == b.k;
-}
-
 std::span<double> doubles(std::vector<Vec3> &v) {
   return {reinterpret_cast<double *>(v.data()), v.size() * 3};
 }
@@ -25,6 +21,13 @@ void IncompressibleSolver::Impl::predict_flux(bool simplec) {
   const auto nc = uz(m.n_cells());
   const auto &eq = *u_eqn;
   const auto &x = u.values();
+  const auto nt = uz(m.n_total_cells());
+  // Per-corrector arrays (steady runs release them after the corrector, see pressure_corrector).
+  if (hbya.size() != nt) {
+    hbya.assign(nt, Vec3::Zero());
+    rau.assign(nt, 0.0);
+    rau_face.assign(uz(m.n_faces()), 0.0);
+  }
   // H(u) = b − Σ_N a_N u_N − (a_bd − mean a_bd) ⊙ u_P (everything but the pressure gradient).
   for (std::size_t c = 0; c < nc; ++c) {
     const Vec3 &bd = eq.boundary_diag[c];
@@ -43,6 +46,10 @@ void IncompressibleSolver::Impl::predict_flux(bool simplec) {
   const double ra = 1.0 - alpha_u_used;
   const std::vector<Vec3> *uo = steady ? nullptr : &u.old_time(1);
   const std::vector<Vec3> *uoo = steady ? nullptr : &u.old_time(2);
+  // Cell values interpolated to the faces, incl. halos: H_c/A_c and V/A_c (consistent) or H/A
+  // and V/A (plain) [m/s, s]. Temporaries of this step (not alive during the linear solves).
+  std::vector<Vec3> face_h(nt, Vec3::Zero());
+  std::vector<double> face_r(nt, 0.0);
   for (std::size_t c = 0; c < nc; ++c) {
     const double v = m.cell_volume(static_cast<Index>(c));
     rau[c] = v / a_diag[c];
@@ -75,11 +82,16 @@ void IncompressibleSolver::Impl::predict_flux(bool simplec) {
     }
     for (std::size_t c = 0; c < nc; ++c) {
       const double den = std::max(a_diag[c] + b_work[c], 0.05 * a_diag[c]);
-      rt_cell[c] = m.cell_volume(static_cast<Index>(c)) / den;
-      hbya[c] += (rt_cell[c] - rau[c]) * grad_p[c];
-      rau[c] = rt_cell[c];
+      const double rt = m.cell_volume(static_cast<Index>(c)) / den;
+      hbya[c] += (rt - rau[c]) * grad_p[c];
+      rau[c] = rt; // from here on rau is r̃ (the correctors and simplec_face_shift use it)
     }
-    fv->exchange(rt_cell, 1);
+  }
+  if (steady) {
+    // The momentum matrix is not used again this iteration (one corrector): release it before
+    // the skewness gradient and the pressure solve (≈ 100 B per cell at the peak).
+    u_eqn = nullptr;
+    u_eqn_store.reset();
   }
   fv->exchange(rau, 1);
   fv->exchange(doubles(hbya), 3);
@@ -145,13 +157,13 @@ void IncompressibleSolver::Impl::simplec_face_shift() {
   // ∇p° of the non-orthogonal part; the momentum predictor's ∇p of the same p when the schemes
   // agree (the default), so that it is not computed twice.
   std::vector<Vec3> g_own;
-  if (!orthogonal && !same_scheme(laplacian.gradient, gradient))
+  if (!orthogonal && laplacian.gradient != gradient)
     g_own = fv::gradient(p, laplacian.gradient);
   const std::vector<Vec3> &g = g_own.empty() ? grad_p : g_own;
   for (std::size_t i = 0; i < faces.size(); ++i) {
     const Index f = faces[i], o = m.owner(f), n = fv->nbr(f);
     const double w = fv->weight(f);
-    const double rt = w * rt_cell[uz(o)] + (1.0 - w) * rt_cell[uz(n)];
+    const double rt = w * rau[uz(o)] + (1.0 - w) * rau[uz(n)];
     double gs = m.face_area_magnitude(f) * fv->delta_coeff(f) * (p[n] - p[o]);
     if (!orthogonal)
       gs += (w * g[uz(o)] + (1.0 - w) * g[uz(n)]).dot(fv->correction(f));
@@ -167,8 +179,8 @@ void IncompressibleSolver::Impl::simplec_face_shift() {
     double gs = m.face_area_magnitude(f) * (c.gi * p[o] + c.gb);
     if (!orthogonal)
       gs += c.fraction * g[uz(o)].dot(fv->correction(f));
-    flux[uz(f)] += (rt_cell[uz(o)] - rau_face[uz(f)]) * gs;
-    rau_face[uz(f)] = rt_cell[uz(o)];
+    flux[uz(f)] += (rau[uz(o)] - rau_face[uz(f)]) * gs;
+    rau_face[uz(f)] = rau[uz(o)];
   }
 }
 

@@ -108,15 +108,8 @@ IncompressibleSolver::Impl::Impl(const fv::FvMesh &mesh, double nu_in,
   face_kind.assign(uz(m.n_boundary_faces()), detail::FaceFluxKind::none);
   u_prev.assign(nt, Vec3::Zero());
   a_diag.assign(uz(m.n_cells()), 0.0);
-  rau.assign(nt, 0.0);
-  rau_face.assign(uz(m.n_faces()), 0.0);
-  hbya.assign(nt, Vec3::Zero());
   a_core.assign(uz(m.n_cells()), 0.0);
-  if (settings.algorithm == Algorithm::simplec) // r̃ = V/(A − ΣH): SIMPLEC only
-    rt_cell.assign(nt, 0.0);
-  face_h.assign(nt, Vec3::Zero());
-  face_r.assign(nt, 0.0);
-  div_flux.assign(uz(m.n_cells()), 0.0);
+  rhs_base.assign(uz(m.n_cells()), 0.0);
   b_work.assign(uz(m.n_cells()), 0.0);
   x_work.assign(uz(m.n_cells()), 0.0);
   find_reference_cell();

@@ -61,12 +61,25 @@ std::pair<double, int> IncompressibleSolver::Impl::momentum(double alpha, bool s
   const auto nc = uz(m.n_cells());
   std::copy(u.values().begin(), u.values().end(), u_prev.begin());
   flux_prev = flux;
-  // Assembled in place (no temporaries of whole matrices beyond one operator at a time).
+  // Assembled in place (transient: into the kept matrix; steady runs release it in
+  // predict_flux); ∇u is computed once for the convection correction and the non-orthogonal
+  // laplacian correction (the two schemes name the same gradient, see the constructor).
   u_eqn = nullptr;
-  u_eqn_store.reset();
-  u_eqn_store = std::make_unique<fv::FvMatrix<Vec3>>(fvm::div(flux, u, *convection, gradient));
+  if (!u_eqn_store)
+    u_eqn_store = std::make_unique<fv::FvMatrix<Vec3>>(u);
+  else
+    u_eqn_store->set_zero();
   auto &eqn = *u_eqn_store;
-  fvm::add_laplacian(eqn, -nu, laplacian); // − ∫ ν ∇²u dV, into eqn (no second matrix)
+  {
+    const bool lap_grad = laplacian.correction != fv::LaplacianScheme::Correction::uncorrected;
+    std::vector<Mat3> grad_u;
+    if (convection->needs_gradient() || lap_grad)
+      grad_u = fv::gradient(u, gradient);
+    fvm::add_div(eqn, flux, *convection, grad_u);
+    if (lap_grad && laplacian.gradient != gradient)
+      grad_u = fv::gradient(u, laplacian.gradient);
+    fvm::add_laplacian(eqn, -nu, laplacian, grad_u); // − ∫ ν ∇²u dV, into eqn
+  }
   // Relaxation of the whole A_P = diag + mean(boundary diag) of the steady part:
   // A ← A/α, b += (1 − α)/α A u_prev, so that V/A scales exactly with α (consistent
   // Rhie–Chow, see docs/flow-methods.md).

@@ -3,16 +3,13 @@
 #include "vtank/core/error.hpp"
 #include "vtank/flow/solver_impl.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace vtank::flow {
 namespace {
 
 std::size_t uz(Index i) { return static_cast<std::size_t>(i); }
-
-bool same_scheme(const fv::GradientScheme &a, const fv::GradientScheme &b) {
-  return a.method == b.method && a.limiter == b.limiter && a.k == b.k;
-}
 
 } // namespace
 
@@ -32,12 +29,12 @@ std::pair<double, int> IncompressibleSolver::Impl::pressure_corrector(double rel
     else if (kind == FaceFluxKind::none)
       flux[uz(f)] = 0.0;
   }
-  std::fill(div_flux.begin(), div_flux.end(), 0.0);
+  std::fill(rhs_base.begin(), rhs_base.end(), 0.0); // Σ_f F*_f first
   for (Index f = 0; f < m.n_faces(); ++f) {
-    div_flux[uz(m.owner(f))] += flux[uz(f)];
+    rhs_base[uz(m.owner(f))] += flux[uz(f)];
     const Index n = fv->nbr(f);
     if (n >= 0 && n < m.n_cells())
-      div_flux[uz(n)] -= flux[uz(f)];
+      rhs_base[uz(n)] -= flux[uz(f)];
   }
   // Pressure matrix (negated Laplacian, positive definite) with (V/A)_f; assembled once per
   // momentum matrix (the PISO correctors and non-orthogonal passes reuse it and its
@@ -72,20 +69,22 @@ std::pair<double, int> IncompressibleSolver::Impl::pressure_corrector(double rel
     b_work[uz(ref_cell)] += 0.5 * p_matrix.diag(ref_cell) * p[ref_cell];
   }
   p_matrix_current = true;
-  const std::vector<double> b_base = b_work;
-  std::vector<double> p_start(p.values().begin(), p.values().begin() + static_cast<long>(nc));
+  for (std::size_t c = 0; c < nc; ++c)
+    rhs_base[c] = b_work[c] - rhs_base[c];
+  std::vector<double> p_start; // p before the corrector: SIMPLE's explicit relaxation only
+  if (relax_p < 1.0)
+    p_start.assign(p.values().begin(), p.values().begin() + static_cast<long>(nc));
   double res0 = 0.0;
   int iters = 0;
   // ∇p of the explicit non-orthogonal part: on the first pass p is the p of grad_p (momentum
   // predictor or previous corrector), so with equal schemes that gradient is reused.
   std::vector<Vec3> gcorr_own;
   const std::vector<Vec3> *gc = &gcorr_own;
-  const bool reuse_grad = same_scheme(laplacian.gradient, gradient);
+  const bool reuse_grad = laplacian.gradient == gradient;
   const int n_passes = orthogonal ? 1 : settings.n_nonorth_correctors + 1;
   for (int pass = 0; pass < n_passes; ++pass) {
     // Right side: Σ_f (V/A)_f (∇p)_f·k_f − Σ_f F*_f (the negated balance, explicit part).
-    for (std::size_t c = 0; c < nc; ++c)
-      b_work[c] = b_base[c] - div_flux[c];
+    std::copy(rhs_base.begin(), rhs_base.end(), b_work.begin());
     if (!orthogonal) {
       if (pass == 0 && reuse_grad) {
         gc = &grad_p;
@@ -165,6 +164,13 @@ std::pair<double, int> IncompressibleSolver::Impl::pressure_corrector(double rel
   for (std::size_t c = 0; c < nc; ++c)
     u[static_cast<Index>(c)] = hbya[c] - rau[c] * grad_p[c];
   u.correct_boundary_conditions(u.time());
+  if (steady) {
+    // One corrector per SIMPLE iteration: H/A, V/A and (V/A)_f are rebuilt by the next
+    // predict_flux, so they are not kept through the momentum assembly (56 B per cell).
+    std::vector<Vec3>().swap(hbya);
+    std::vector<double>().swap(rau);
+    std::vector<double>().swap(rau_face);
+  }
   return {res0, iters};
 }
 

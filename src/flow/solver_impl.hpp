@@ -54,17 +54,17 @@ struct IncompressibleSolver::Impl {
   bool p_matrix_current = false; ///< p_matrix matches the current (V/A)_f
   Index ref_cell = -1;           ///< local cell holding the reference on its rank (or -1)
 
-  // Work arrays (sized once).
-  std::vector<Vec3> u_prev;           ///< velocity at the start of the outer iteration
-  std::vector<double> a_diag;         ///< A_P of the momentum matrix (relaxed, with ddt) [m³/s]
-  std::vector<double> a_core;         ///< A_P without the time term (relaxed) [m³/s]
-  std::vector<Vec3> face_h;           ///< cell vector interpolated to faces: H_c/A_c (consistent)
-  std::vector<double> face_r;         ///< V/A_c per cell (consistent) or V/A (plain) [s]
-  std::vector<double> rau;            ///< V/A_P, cells incl. halos [s]
-  std::vector<double> rt_cell;        ///< SIMPLEC V/(A − ΣH), cells incl. halos [s] (else empty)
-  std::vector<double> rau_face;       ///< (V/A)_f on all faces [s]
-  std::vector<Vec3> hbya;             ///< H/A, cells incl. halos [m/s]
-  std::vector<double> div_flux;       ///< Σ_f F*_f per cell [m³/s]
+  // Work arrays (sized once; predict_flux's face values are temporaries of that step).
+  std::vector<Vec3> u_prev;     ///< velocity at the start of the outer iteration
+  std::vector<double> a_diag;   ///< A_P of the momentum matrix (relaxed, with ddt) [m³/s]
+  std::vector<double> a_core;   ///< A_P without the time term (relaxed) [m³/s]
+  std::vector<double> rau;      ///< V/A_P (SIMPLEC: V/(A − ΣH) after predict_flux), cells incl.
+                                ///< halos [s]
+  std::vector<double> rau_face; ///< (V/A)_f on all faces [s]
+  std::vector<Vec3> hbya;       ///< H/A, cells incl. halos [m/s]
+  /// Right side of the pressure equation without the non-orthogonal part: pressure-face sources
+  /// (and the reference-cell term) − Σ_f F*_f per cell [m³/s].
+  std::vector<double> rhs_base;
   std::vector<double> b_work, x_work; ///< linear-solver right side and unknowns
   std::vector<Vec3> grad_p;           ///< ∇p, cells incl. halos
   double alpha_u_used = 1.0;          ///< relaxation of the current outer iteration
@@ -82,8 +82,10 @@ struct IncompressibleSolver::Impl {
   void predict_flux(bool simplec);
   /// SIMPLEC: F* += (r̃_f − r_f)(∇p)_f·S and (V/A)_f ← r̃_f (see predict_flux).
   void simplec_face_shift();
-  [[nodiscard]] double continuity_error() const;
-  [[nodiscard]] double courant_number() const;
+  /// Σ|Σ_f F_f| / ΣV over the owned cells [1/s]; and the maximum Courant number. Both use
+  /// b_work as scratch (free between the linear solves).
+  [[nodiscard]] double continuity_error();
+  [[nodiscard]] double courant_number();
   StepReport simple_iteration();
   StepReport transient_step();
 

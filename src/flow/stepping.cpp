@@ -10,9 +10,10 @@ namespace {
 std::size_t uz(Index i) { return static_cast<std::size_t>(i); }
 } // namespace
 
-double IncompressibleSolver::Impl::continuity_error() const {
+double IncompressibleSolver::Impl::continuity_error() {
   const auto &m = fv->mesh();
-  std::vector<double> d(uz(m.n_cells()), 0.0);
+  auto &d = b_work;
+  std::fill(d.begin(), d.end(), 0.0);
   for (Index f = 0; f < m.n_faces(); ++f) {
     d[uz(m.owner(f))] += flux[uz(f)];
     const Index n = fv->nbr(f);
@@ -27,9 +28,10 @@ double IncompressibleSolver::Impl::continuity_error() const {
   return fv->global_sum(s) / fv->global_sum(v);
 }
 
-double IncompressibleSolver::Impl::courant_number() const {
+double IncompressibleSolver::Impl::courant_number() {
   const auto &m = fv->mesh();
-  std::vector<double> a(uz(m.n_cells()), 0.0);
+  auto &a = b_work;
+  std::fill(a.begin(), a.end(), 0.0);
   for (Index f = 0; f < m.n_faces(); ++f) {
     a[uz(m.owner(f))] += std::abs(flux[uz(f)]);
     const Index n = fv->nbr(f);

@@ -2,6 +2,8 @@
 
 #include "vtank/core/error.hpp"
 
+#include <algorithm>
+
 namespace vtank::fv {
 namespace {
 std::size_t uz(Index i) { return static_cast<std::size_t>(i); }
@@ -12,6 +14,14 @@ FvMatrix<T>::FvMatrix(VolField<T> &psi)
     : diag(uz(psi.fv_mesh().n_cells()), 0.0), upper(psi.fv_mesh().coupled_faces().size(), 0.0),
       lower(upper.size(), 0.0), boundary_diag(diag.size(), FieldTraits<T>::zero()),
       source(diag.size(), FieldTraits<T>::zero()), psi_(&psi) {}
+
+template <class T> void FvMatrix<T>::set_zero() {
+  std::fill(diag.begin(), diag.end(), 0.0);
+  std::fill(upper.begin(), upper.end(), 0.0);
+  std::fill(lower.begin(), lower.end(), 0.0);
+  std::fill(boundary_diag.begin(), boundary_diag.end(), FieldTraits<T>::zero());
+  std::fill(source.begin(), source.end(), FieldTraits<T>::zero());
+}
 
 template <class T> FvMatrix<T> &FvMatrix<T>::operator+=(const FvMatrix &o) {
   if (o.psi_ != psi_)

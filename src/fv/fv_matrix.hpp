@@ -20,6 +20,8 @@ public:
   std::vector<double> diag, upper, lower;
   std::vector<T> boundary_diag, source;
 
+  /// Zeroes every coefficient and the source in place (the storage is kept for reassembly).
+  void set_zero();
   FvMatrix &operator+=(const FvMatrix &other);
   FvMatrix &operator-=(const FvMatrix &other);
   FvMatrix &operator*=(double s);

@@ -42,6 +42,12 @@ template <class T>
 /// term): the same coefficients as laplacian(), added face by face without a second matrix.
 template <class T>
 void add_laplacian(FvMatrix<T> &a, double gamma, const fv::LaplacianScheme &scheme = {});
+/// As add_laplacian() with ∇ψ given (`grad`: fv::gradient(a.psi(), scheme.gradient), n_total_cells
+/// entries; unused and may be empty for "uncorrected"), so that a caller that also needs ∇ψ for
+/// convection computes it once.
+template <class T>
+void add_laplacian(FvMatrix<T> &a, double gamma, const fv::LaplacianScheme &scheme,
+                   const std::vector<fv::Gradient<T>> &grad);
 /// ∫ ∇·(Γ ∇ψ) dV with Γ_f per face (all faces).
 template <class T>
 [[nodiscard]] FvMatrix<T> laplacian(const std::vector<double> &gamma_faces, VolField<T> &psi,
@@ -52,6 +58,11 @@ template <class T>
 [[nodiscard]] FvMatrix<T> div(const fv::FaceScalars &flux, VolField<T> &psi,
                               const fv::ConvectionScheme &scheme,
                               const fv::GradientScheme &gradient = {});
+/// a += div(flux, a.psi(), scheme, ·) with ∇ψ given (`grad`: n_total_cells entries; unused and may
+/// be empty when the scheme needs no gradient): the same coefficients, no second matrix.
+template <class T>
+void add_div(FvMatrix<T> &a, const fv::FaceScalars &flux, const fv::ConvectionScheme &scheme,
+             const std::vector<fv::Gradient<T>> &grad);
 /// ∫ ∂(ρψ)/∂t dV by the time state's scheme (moving meshes: old volumes from TimeState).
 template <class T>
 [[nodiscard]] FvMatrix<T> ddt(double rho, const fv::TimeState &time, VolField<T> &psi);

@@ -13,19 +13,17 @@ double component(const Vec3 &v, int k) { return v[k]; }
 double grad_dot(const Vec3 &g, int, const Vec3 &d) { return g.dot(d); }
 double grad_dot(const Mat3 &g, int k, const Vec3 &d) { return g.row(k).dot(d); }
 
-} // namespace
-
 template <class T>
-FvMatrix<T> div(const fv::FaceScalars &flux, VolField<T> &psi, const fv::ConvectionScheme &scheme,
-                const fv::GradientScheme &gradient) {
+void div_impl(FvMatrix<T> &a, const fv::FaceScalars &flux, const fv::ConvectionScheme &scheme,
+              const std::vector<fv::Gradient<T>> &g) {
+  const VolField<T> &psi = a.psi();
   const auto &fv = psi.fv_mesh();
   const auto &m = fv.mesh();
   if (flux.size() != uz(m.n_faces()))
     throw RunError("fvm::div: face flux has the wrong size");
-  FvMatrix<T> a(psi);
-  std::vector<fv::Gradient<T>> g;
-  if (scheme.needs_gradient())
-    g = fv::gradient(psi, gradient);
+  if (scheme.needs_gradient() && g.size() < uz(m.n_total_cells()))
+    throw RunError("fvm::div: the scheme needs the gradient of all cells");
+  const bool use_g = scheme.needs_gradient();
   const auto faces = fv.coupled_faces();
   const auto &x = psi.values();
   constexpr int nc = fv::FieldTraits<T>::n_components;
@@ -49,7 +47,7 @@ FvMatrix<T> div(const fv::FaceScalars &flux, VolField<T> &psi, const fv::Convect
       s.phi_c = component(x[uz(c)], k);
       s.phi_d = component(x[uz(d)], k);
       s.w_c = from_owner ? fv.weight(f) : 1.0 - fv.weight(f);
-      if (!g.empty()) {
+      if (use_g) {
         s.grad_c_cd = grad_dot(g[uz(c)], k, dcd);
         s.grad_c_f = grad_dot(g[uz(c)], k, xf - m.cell_centre(c));
         s.grad_d_f = grad_dot(g[uz(d)], k, xf - m.cell_centre(d));
@@ -71,12 +69,34 @@ FvMatrix<T> div(const fv::FaceScalars &flux, VolField<T> &psi, const fv::Convect
       a.source[uz(m.owner(f))] -= F * cf.vb;
     }
   }
+}
+
+} // namespace
+
+template <class T>
+FvMatrix<T> div(const fv::FaceScalars &flux, VolField<T> &psi, const fv::ConvectionScheme &scheme,
+                const fv::GradientScheme &gradient) {
+  FvMatrix<T> a(psi);
+  std::vector<fv::Gradient<T>> g;
+  if (scheme.needs_gradient())
+    g = fv::gradient(psi, gradient);
+  div_impl(a, flux, scheme, g);
   return a;
+}
+
+template <class T>
+void add_div(FvMatrix<T> &a, const fv::FaceScalars &flux, const fv::ConvectionScheme &scheme,
+             const std::vector<fv::Gradient<T>> &grad) {
+  div_impl(a, flux, scheme, grad);
 }
 
 template FvMatrix<double> div(const fv::FaceScalars &, VolField<double> &,
                               const fv::ConvectionScheme &, const fv::GradientScheme &);
 template FvMatrix<Vec3> div(const fv::FaceScalars &, VolField<Vec3> &, const fv::ConvectionScheme &,
                             const fv::GradientScheme &);
+template void add_div(FvMatrix<double> &, const fv::FaceScalars &, const fv::ConvectionScheme &,
+                      const std::vector<fv::Gradient<double>> &);
+template void add_div(FvMatrix<Vec3> &, const fv::FaceScalars &, const fv::ConvectionScheme &,
+                      const std::vector<fv::Gradient<Vec3>> &);
 
 } // namespace vtank::fvm

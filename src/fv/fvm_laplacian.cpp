@@ -38,15 +38,16 @@ double magnitude(double v) { return std::abs(v); }
 double magnitude(const Vec3 &v) { return v.norm(); }
 
 /// Adds the laplacian's coefficients and sources to `a` (face by face, no temporary matrix).
-template <class T>
-void laplacian_impl(FvMatrix<T> &a, const std::function<double(Index)> &gamma, VolField<T> &psi,
-                    const fv::LaplacianScheme &scheme) {
+/// Γ_f = gamma(f) (a functor, inlined); `g`: ∇ψ by scheme.gradient (n_total_cells entries) when the
+/// scheme is corrected.
+template <class T, class Gamma>
+void laplacian_impl(FvMatrix<T> &a, const Gamma &gamma, VolField<T> &psi,
+                    const fv::LaplacianScheme &scheme, const std::vector<fv::Gradient<T>> &g) {
   const auto &fv = psi.fv_mesh();
   const auto &m = fv.mesh();
   const bool correct = scheme.correction != fv::LaplacianScheme::Correction::uncorrected;
-  std::vector<fv::Gradient<T>> g;
-  if (correct)
-    g = fv::gradient(psi, scheme.gradient);
+  if (correct && g.size() < uz(m.n_total_cells()))
+    throw RunError("fvm::laplacian: the corrected scheme needs the gradient of all cells");
   const double lambda = scheme.correction == fv::LaplacianScheme::Correction::limited
                             ? (scheme.limit >= 1.0 ? 1e300 : scheme.limit / (1.0 - scheme.limit))
                             : 1e300;
@@ -92,20 +93,36 @@ void laplacian_impl(FvMatrix<T> &a, const std::function<double(Index)> &gamma, V
   }
 }
 
+/// ∇ψ for the corrected schemes (empty for "uncorrected").
+template <class T>
+std::vector<fv::Gradient<T>> correction_gradient(const VolField<T> &psi,
+                                                 const fv::LaplacianScheme &scheme) {
+  if (scheme.correction == fv::LaplacianScheme::Correction::uncorrected)
+    return {};
+  return fv::gradient(psi, scheme.gradient);
+}
+
 } // namespace
 
 template <class T>
 FvMatrix<T> laplacian(double gamma, VolField<T> &psi, const fv::LaplacianScheme &scheme) {
   FvMatrix<T> a(psi);
-  laplacian_impl<T>(
-      a, [gamma](Index) { return gamma; }, psi, scheme);
+  laplacian_impl(
+      a, [gamma](Index) { return gamma; }, psi, scheme, correction_gradient(psi, scheme));
   return a;
 }
 
 template <class T>
 void add_laplacian(FvMatrix<T> &a, double gamma, const fv::LaplacianScheme &scheme) {
-  laplacian_impl<T>(
-      a, [gamma](Index) { return gamma; }, a.psi(), scheme);
+  laplacian_impl(
+      a, [gamma](Index) { return gamma; }, a.psi(), scheme, correction_gradient(a.psi(), scheme));
+}
+
+template <class T>
+void add_laplacian(FvMatrix<T> &a, double gamma, const fv::LaplacianScheme &scheme,
+                   const std::vector<fv::Gradient<T>> &grad) {
+  laplacian_impl(
+      a, [gamma](Index) { return gamma; }, a.psi(), scheme, grad);
 }
 
 template <class T>
@@ -115,8 +132,9 @@ FvMatrix<T> laplacian(const std::vector<double> &gamma_faces, VolField<T> &psi,
     throw RunError("fvm::laplacian: face diffusivity has the wrong size");
   }
   FvMatrix<T> a(psi);
-  laplacian_impl<T>(
-      a, [&gamma_faces](Index f) { return gamma_faces[uz(f)]; }, psi, scheme);
+  laplacian_impl(
+      a, [&gamma_faces](Index f) { return gamma_faces[uz(f)]; }, psi, scheme,
+      correction_gradient(psi, scheme));
   return a;
 }
 
@@ -124,6 +142,10 @@ template FvMatrix<double> laplacian(double, VolField<double> &, const fv::Laplac
 template FvMatrix<Vec3> laplacian(double, VolField<Vec3> &, const fv::LaplacianScheme &);
 template void add_laplacian(FvMatrix<double> &, double, const fv::LaplacianScheme &);
 template void add_laplacian(FvMatrix<Vec3> &, double, const fv::LaplacianScheme &);
+template void add_laplacian(FvMatrix<double> &, double, const fv::LaplacianScheme &,
+                            const std::vector<fv::Gradient<double>> &);
+template void add_laplacian(FvMatrix<Vec3> &, double, const fv::LaplacianScheme &,
+                            const std::vector<fv::Gradient<Vec3>> &);
 template FvMatrix<double> laplacian(const std::vector<double> &, VolField<double> &,
                                     const fv::LaplacianScheme &);
 template FvMatrix<Vec3> laplacian(const std::vector<double> &, VolField<Vec3> &,

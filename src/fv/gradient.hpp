@@ -25,6 +25,8 @@ struct GradientScheme {
 
   /// Parses a scheme name; InputError listing the valid forms otherwise.
   [[nodiscard]] static GradientScheme parse(std::string_view spec);
+  /// Same method, limiter and k (the same gradient of the same field).
+  [[nodiscard]] bool operator==(const GradientScheme &) const = default;
 };
 
 /// Gradient of a scalar (Vec3 per cell) or vector field (Mat3 per cell, row i = ∇ u_i), sized

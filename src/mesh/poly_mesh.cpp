@@ -37,8 +37,10 @@ PolyMesh::PolyMesh(std::vector<Vec3> points, std::vector<Index> face_point_offse
   owner_.shrink_to_fit();
   neighbour_.shrink_to_fit();
   check_topology();
-  build_cell_faces();
+  build_cell_faces(); // also checks that every cell has at least 4 faces
   compute_geometry();
+  cell_face_offsets_ = {}; // rebuilt by cell_faces() on first use
+  cell_faces_ = {};
 }
 
 void PolyMesh::check_topology() const {
@@ -109,7 +111,7 @@ void PolyMesh::check_topology() const {
   }
 }
 
-void PolyMesh::build_cell_faces() {
+void PolyMesh::build_cell_faces() const {
   std::vector<Index> count(uz(n_cells_) + 1, 0);
   for (Index f = 0; f < n_faces(); ++f) {
     ++count[uz(owner_[uz(f)]) + 1];
@@ -248,6 +250,8 @@ void PolyMesh::set_parallel(std::vector<HaloCell> halo_cells,
   halo_ = std::move(pattern);
   cell_centres_.resize(uz(n_cells_));
   cell_volumes_.resize(uz(n_cells_));
+  cell_centres_.reserve(uz(n_total_cells())); // exact size (push_back would double the capacity)
+  cell_volumes_.reserve(uz(n_total_cells()));
   for (const auto &h : halo_cells_) {
     cell_centres_.push_back(h.centre);
     cell_volumes_.push_back(h.volume);

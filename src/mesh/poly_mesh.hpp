@@ -94,8 +94,11 @@ public:
   [[nodiscard]] Index patch_of_face(Index f) const;
   /// Index of the patch called `name`, or -1.
   [[nodiscard]] Index find_patch(const std::string &name) const;
-  /// Faces of owned cell c (internal and boundary, ascending face index).
+  /// Faces of owned cell c (internal and boundary, ascending face index). The lists are built
+  /// on first use (the solvers loop over faces and never need them; 28 B per hex cell).
   [[nodiscard]] std::span<const Index> cell_faces(Index c) const {
+    if (cell_face_offsets_.size() != static_cast<std::size_t>(n_cells_) + 1)
+      build_cell_faces();
     const auto b = static_cast<std::size_t>(cell_face_offsets_[static_cast<std::size_t>(c)]);
     const auto e = static_cast<std::size_t>(cell_face_offsets_[static_cast<std::size_t>(c) + 1]);
     return {cell_faces_.data() + b, e - b};
@@ -158,7 +161,7 @@ public:
 private:
   static std::size_t uz(Index i) { return static_cast<std::size_t>(i); }
   void check_topology() const;
-  void build_cell_faces();
+  void build_cell_faces() const;
   void compute_geometry();
 
   std::vector<Vec3> points_;
@@ -168,8 +171,8 @@ private:
   std::vector<Index> neighbour_;
   std::vector<Patch> patches_;
   Index n_cells_ = 0;
-  std::vector<Index> cell_face_offsets_{0};
-  std::vector<Index> cell_faces_;
+  mutable std::vector<Index> cell_face_offsets_; ///< empty until cell_faces() is first used
+  mutable std::vector<Index> cell_faces_;
   std::vector<Zone> cell_zones_;
   std::vector<Zone> face_zones_;
 
