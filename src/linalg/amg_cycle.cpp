@@ -47,6 +47,27 @@ void gs_sweep(const CsrMatrix &a, std::span<const double> b, std::span<const dou
   }
 }
 
+/// Residual b − A x after one forward sweep from x = 0 with zero halo values: the sweep solved
+/// (D + L) x = b exactly, so b − A x = −U x, with U the entries right of the diagonal, halo
+/// columns included (local halo indices exceed every owned row): half a product with A.
+void upper_residual(const CsrMatrix &a, std::span<const double> x, std::span<double> r) {
+  const auto &p = a.pattern();
+  const Position *rp = p.row_ptr().data();
+  const Index *cols = p.local_cols().data();
+  const double *vals = a.values().data();
+  const auto n = static_cast<std::ptrdiff_t>(p.n_rows());
+  const bool halo = p.n_halo() > 0; // halo columns may sort before the diagonal (global order)
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    double s = 0.0;
+    const auto d = static_cast<Position>(p.diag_pos(static_cast<Index>(i)));
+    for (auto k = halo ? rp[i] : d + 1; k < rp[i + 1]; ++k) {
+      if (cols[k] > i)
+        s -= vals[k] * x[static_cast<std::size_t>(cols[k])];
+    }
+    r[static_cast<std::size_t>(i)] = s;
+  }
+}
+
 } // namespace
 
 void AmgHierarchy::factor_coarsest() {
@@ -181,15 +202,13 @@ void AmgHierarchy::cycle(std::size_t l) {
   std::fill(f.x.begin(), f.x.end(), 0.0);
   gs_sweep(*f.a, f.b, f.inv_diag, f.x, true);
   f.halo.exchange(f.x);
-  // Residual, restricted by summing over each aggregate (P^T r).
-  f.a->multiply(f.x, f.r);
+  upper_residual(*f.a, f.x, f.r);
+  // Residual restricted by summing over each aggregate (P^T r).
   Level &c = levels_[l + 1];
   for (std::size_t ci = 0; ci < c.b.size(); ++ci) {
     double s = 0.0;
-    for (auto m = f.member_ptr[ci]; m < f.member_ptr[ci + 1]; ++m) {
-      const auto iu = static_cast<std::size_t>(f.members[static_cast<std::size_t>(m)]);
-      s += f.b[iu] - f.r[iu];
-    }
+    for (auto m = f.member_ptr[ci]; m < f.member_ptr[ci + 1]; ++m)
+      s += f.r[static_cast<std::size_t>(f.members[static_cast<std::size_t>(m)])];
     c.b[ci] = s;
   }
   cycle(l + 1);
