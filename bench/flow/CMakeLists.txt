@@ -8,4 +8,4 @@ target_link_libraries(flow_mesh_export PRIVATE vtank::mesh)
 # Linear-solver micro-benchmark (SIMPLE-like p and U systems; docs/flow-performance.md).
 add_executable(linear_solver_bench linear_solver_bench.cpp)
 vtank_target_flags(linear_solver_bench)
-target_link_libraries(linear_solver_bench PRIVATE vtank::linalg)
+target_link_libraries(linear_solver_bench PRIVATE vtank::linalg vtank::mesh)
