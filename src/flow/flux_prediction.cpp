@@ -23,11 +23,8 @@ void IncompressibleSolver::Impl::predict_flux(bool simplec) {
   const auto &x = u.values();
   const auto nt = uz(m.n_total_cells());
   // Per-corrector arrays (steady runs release them after the corrector, see pressure_corrector).
-  if (hbya.size() != nt) {
+  if (hbya.size() != nt)
     hbya.assign(nt, Vec3::Zero());
-    rau.assign(nt, 0.0);
-    rau_face.assign(uz(m.n_faces()), 0.0);
-  }
   // H(u) = b − Σ_N a_N u_N − (a_bd − mean a_bd) ⊙ u_P (everything but the pressure gradient).
   for (std::size_t c = 0; c < nc; ++c) {
     const Vec3 &bd = eq.boundary_diag[c];
@@ -39,6 +36,26 @@ void IncompressibleSolver::Impl::predict_flux(bool simplec) {
     hbya[uz(o)] -= eq.upper[i] * x[uz(n)];
     if (n < m.n_cells())
       hbya[uz(n)] -= eq.lower[i] * x[uz(o)];
+  }
+  // SIMPLEC's Σ_N a_N per cell (into b_work), while the momentum matrix is at hand.
+  if (simplec) {
+    std::fill(b_work.begin(), b_work.end(), 0.0);
+    for (std::size_t i = 0; i < faces.size(); ++i) {
+      const Index o = m.owner(faces[i]), n = fv->nbr(faces[i]);
+      b_work[uz(o)] += eq.upper[i];
+      if (n < m.n_cells())
+        b_work[uz(n)] += eq.lower[i];
+    }
+  }
+  if (steady) {
+    // The momentum matrix is not used again this iteration (one corrector): released before
+    // the face arrays, the skewness gradient and the pressure solve (≈ 100 B per cell).
+    u_eqn = nullptr;
+    u_eqn_store.reset();
+  }
+  if (rau.size() != nt) {
+    rau.assign(nt, 0.0);
+    rau_face.assign(uz(m.n_faces()), 0.0);
   }
   const bool consistent = settings.consistent_rhie_chow;
   const fv::TimeState::Coefficients k =
@@ -73,13 +90,6 @@ void IncompressibleSolver::Impl::predict_flux(bool simplec) {
   // A − ΣH small). The predicted flux gets (r̃_f − r_f)(∇p°)_f·S, with the same face gradient as
   // the pressure equation, so that the converged flux, and hence u and p, are SIMPLE's.
   if (simplec) {
-    std::fill(b_work.begin(), b_work.end(), 0.0);
-    for (std::size_t i = 0; i < faces.size(); ++i) {
-      const Index o = m.owner(faces[i]), n = fv->nbr(faces[i]);
-      b_work[uz(o)] += eq.upper[i];
-      if (n < m.n_cells())
-        b_work[uz(n)] += eq.lower[i];
-    }
     for (std::size_t c = 0; c < nc; ++c) {
       const double den = std::max(a_diag[c] + b_work[c], 0.05 * a_diag[c]);
       const double rt = m.cell_volume(static_cast<Index>(c)) / den;
@@ -88,15 +98,19 @@ void IncompressibleSolver::Impl::predict_flux(bool simplec) {
     }
   }
   if (steady) {
-    // The momentum matrix is not used again this iteration (one corrector): release it before
-    // the skewness gradient and the pressure solve (≈ 100 B per cell at the peak).
-    u_eqn = nullptr;
-    u_eqn_store.reset();
+    // u_prev and A (with and without the time term) are set again by the next momentum
+    // predictor: not kept through the pressure solve (40 B per cell).
+    std::vector<Vec3>().swap(u_prev);
+    std::vector<double>().swap(a_diag);
+    std::vector<double>().swap(a_core);
   }
   fv->exchange(rau, 1);
   fv->exchange(doubles(hbya), 3);
   fv->exchange(face_r, 1);
   fv->exchange(doubles(face_h), 3);
+  // Steady runs have one corrector per momentum predictor, so F_prev is still in flux (each
+  // face's F_prev is read before its F* is written); PISO/PIMPLE keep a copy.
+  const fv::FaceScalars &f_prev = steady ? flux : flux_prev;
   // F* = [(H_c/A_c)_f·S + (1 − α) F_prev − r_f (c1 F° + c2 F°°)] / (1 + c0 r_f), r = V/A_c;
   // the pressure equation then uses r_f/(1 + c0 r_f) (≈ (V/A)_f).
   const auto predict = [&](Index f, double rf, double hf) {
@@ -107,7 +121,7 @@ void IncompressibleSolver::Impl::predict_flux(bool simplec) {
     }
     double fs = hf;
     if (ra > 0.0)
-      fs += ra * flux_prev[uz(f)];
+      fs += ra * f_prev[uz(f)];
     if (uo)
       fs -= rf * (k.c1 * flux_old[uz(f)] + k.c2 * flux_old_old[uz(f)]);
     const double den = 1.0 + k.c0 * rf;

@@ -63,8 +63,9 @@ IncompressibleSolver::Impl::Impl(const fv::FvMesh &mesh, double nu_in,
       time(0.0, settings.dt,
            is_steady_algorithm(settings.algorithm) ? "steady" : settings.time_scheme),
       steady(is_steady_algorithm(settings.algorithm)), flux(uz(mesh.mesh().n_faces()), 0.0),
-      flux_prev(flux), flux_old(steady ? fv::FaceScalars() : flux), flux_old_old(flux_old),
-      u(mesh, "U"), p(mesh, "p"), convection(fv::make_convection_scheme(settings.convection)),
+      flux_prev(steady ? fv::FaceScalars() : flux), flux_old(steady ? fv::FaceScalars() : flux),
+      flux_old_old(flux_old), u(mesh, "U"), p(mesh, "p"),
+      convection(fv::make_convection_scheme(settings.convection)),
       gradient(fv::GradientScheme::parse(plain_if_auto(settings.gradient))),
       laplacian(fv::LaplacianScheme::parse(settings.laplacian, plain_if_auto(settings.gradient))),
       u_solver(settings.momentum_solver), p_solver(settings.pressure_solver),
@@ -104,11 +105,7 @@ IncompressibleSolver::Impl::Impl(const fv::FvMesh &mesh, double nu_in,
     gradient = fv::GradientScheme::parse("gauss_skew_corrected");
     laplacian.gradient = gradient;
   }
-  const auto nt = uz(mesh.n_total_cells());
   face_kind.assign(uz(m.n_boundary_faces()), detail::FaceFluxKind::none);
-  u_prev.assign(nt, Vec3::Zero());
-  a_diag.assign(uz(m.n_cells()), 0.0);
-  a_core.assign(uz(m.n_cells()), 0.0);
   rhs_base.assign(uz(m.n_cells()), 0.0);
   b_work.assign(uz(m.n_cells()), 0.0);
   x_work.assign(uz(m.n_cells()), 0.0);
@@ -200,8 +197,8 @@ void IncompressibleSolver::initialise_fluxes() {
   }
   s.u.correct_boundary_conditions(t);
   s.p.correct_boundary_conditions(t);
-  s.flux_prev = s.flux;
-  if (!s.steady) { // old-time fluxes: transient runs only (steady keeps them empty)
+  if (!s.steady) { // previous and old-time fluxes: transient runs only (steady keeps them empty)
+    s.flux_prev = s.flux;
     s.flux_old = s.flux;
     s.flux_old_old = s.flux;
   }

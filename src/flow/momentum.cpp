@@ -59,8 +59,8 @@ void IncompressibleSolver::Impl::update_face_kinds() {
 std::pair<double, int> IncompressibleSolver::Impl::momentum(double alpha, bool solve) {
   const auto &m = fv->mesh();
   const auto nc = uz(m.n_cells());
-  std::copy(u.values().begin(), u.values().end(), u_prev.begin());
-  flux_prev = flux;
+  if (!steady)
+    flux_prev = flux; // steady: F_prev is read from flux itself (see predict_flux)
   // Assembled in place (transient: into the kept matrix; steady runs release it in
   // predict_flux); ∇u is computed once for the convection correction and the non-orthogonal
   // laplacian correction (the two schemes name the same gradient, see the constructor).
@@ -80,6 +80,10 @@ std::pair<double, int> IncompressibleSolver::Impl::momentum(double alpha, bool s
       grad_u = fv::gradient(u, laplacian.gradient);
     fvm::add_laplacian(eqn, -nu, laplacian, grad_u); // − ∫ ν ∇²u dV, into eqn
   }
+  // Allocated after ∇u is freed (steady runs release them in predict_flux).
+  u_prev.assign(u.values().begin(), u.values().end());
+  a_diag.resize(nc);
+  a_core.resize(nc);
   // Relaxation of the whole A_P = diag + mean(boundary diag) of the steady part:
   // A ← A/α, b += (1 − α)/α A u_prev, so that V/A scales exactly with α (consistent
   // Rhie–Chow, see docs/flow-methods.md).

@@ -170,6 +170,7 @@ std::pair<double, int> IncompressibleSolver::Impl::pressure_corrector(double rel
     std::vector<Vec3>().swap(hbya);
     std::vector<double>().swap(rau);
     std::vector<double>().swap(rau_face);
+    std::vector<Vec3>().swap(grad_p); // recomputed by the next momentum predictor
   }
   return {res0, iters};
 }

@@ -39,8 +39,9 @@ PolyMesh::PolyMesh(std::vector<Vec3> points, std::vector<Index> face_point_offse
   check_topology();
   build_cell_faces(); // also checks that every cell has at least 4 faces
   compute_geometry();
-  cell_face_offsets_ = {}; // rebuilt by cell_faces() on first use
-  cell_faces_ = {};
+  // Released (not just cleared: `= {}` keeps the capacity); rebuilt by cell_faces() on first use.
+  std::vector<Index>().swap(cell_face_offsets_);
+  std::vector<Index>().swap(cell_faces_);
 }
 
 void PolyMesh::check_topology() const {
