@@ -20,7 +20,7 @@ namespace vtank::linalg {
 /// aggregates of ~5 / ~10 cells). Aggregates never cross ranks; coarse couplings across ranks
 /// use the halo cells' aggregate ids. Prolongation P is piecewise constant (the correction
 /// scaled by 1.5); coarse matrices are Galerkin A_c = P^T A P (sums of fine entries).
-/// Coarsening stops at <= 400 global rows or when a level shrinks by less than 1.5; a coarsest
+/// Coarsening stops at <= 150 global rows or when a level shrinks by less than 1.5; a coarsest
 /// level of <= 3000 rows is gathered to every rank and solved by a dense LDL^T factorisation
 /// whose zero pivots (singular Neumann problems) are skipped (a symmetric generalised inverse),
 /// a larger one by 10 symmetric Gauss–Seidel sweeps.

@@ -10,8 +10,10 @@
 namespace vtank::linalg {
 namespace {
 
-constexpr GlobalIndex coarsest_rows = 400; ///< stop coarsening at this many global rows
-constexpr double min_shrink = 1.5;         ///< stop when a level shrinks less than this
+/// Stop coarsening at this many global rows: the coarsest LDL^T (n³/6 operations) is
+/// refactorised at every refresh; 400 rows cost ~5 ms per PISO corrector on 200², 150 rows 0.3.
+constexpr GlobalIndex coarsest_rows = 150;
+constexpr double min_shrink = 1.5; ///< stop when a level shrinks less than this
 constexpr int max_levels = 30;
 
 void mpi_check(int rc, const char *what) {

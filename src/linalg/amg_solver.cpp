@@ -1,6 +1,7 @@
 #include "vtank/linalg/amg_solver.hpp"
 
 #include "vtank/core/error.hpp"
+#include "vtank/linalg/value_fingerprint.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -63,8 +64,21 @@ void AmgSolver::prepare(const CsrMatrix &a, const SolverOptions &o, SolveReport 
     z_.assign(n, 0.0);
     q_.assign(n, 0.0);
   }
-  const bool changed =
-      new_pattern || amg_.empty() || last_matrix_ != &a || last_state_ != a.state();
+  const bool same_object = last_matrix_ == &a; // the hierarchy's fine level points to it
+  bool changed = new_pattern || amg_.empty() || !same_object || last_state_ != a.state();
+  last_matrix_ = &a;
+  last_state_ = a.state();
+  if (changed) {
+    const std::uint64_t fp = fingerprint(a.values());
+    if (!new_pattern && !amg_.empty() && same_object) {
+      // Same values reassembled (e.g. PISO's second corrector): keep everything (all ranks
+      // decide together).
+      double differs = fp != last_fingerprint_ ? 1.0 : 0.0;
+      sum_over_ranks(a.pattern(), &differs, 1);
+      changed = differs > 0.0;
+    }
+    last_fingerprint_ = fp;
+  }
   rep.matrix_updated = changed;
   if (!changed)
     return;
@@ -80,8 +94,6 @@ void AmgSolver::prepare(const CsrMatrix &a, const SolverOptions &o, SolveReport 
     amg_.refresh(a);
   }
   rep.preconditioner_rebuilt = rebuild;
-  last_matrix_ = &a;
-  last_state_ = a.state();
 }
 
 SolveReport AmgSolver::solve(const CsrMatrix &a, std::span<const double> b, std::span<double> x,

@@ -17,7 +17,9 @@ namespace vtank::linalg {
 /// residual as LinearSolver (SolverOptions), checked after every iteration on the recursively
 /// updated residual; the final residual is recomputed explicitly.
 ///
-/// Set-up: a new matrix (other address or CsrMatrix::state()) gets new aggregates; with
+/// Set-up: a new matrix (other address or CsrMatrix::state(), and values whose fingerprint
+/// differs: a reassembled but equal matrix, e.g. PISO's second corrector, keeps everything)
+/// gets new aggregates; with
 /// reuse_preconditioner = N > 1 the aggregates are kept for N − 1 further matrices and only the
 /// Galerkin coarse matrices are recomputed from the new values (refresh). Throws RunError for a
 /// matrix that is not symmetric (face pairs a_ij, a_ji differing by more than 1e-10 relative;
@@ -37,7 +39,7 @@ private:
   std::shared_ptr<const CsrPattern> pattern_;
   CsrHalo halo_;
   const CsrMatrix *last_matrix_ = nullptr;
-  std::uint64_t last_state_ = 0;
+  std::uint64_t last_state_ = 0, last_fingerprint_ = 0;
   int changes_since_build_ = 0;
   std::vector<double> x_, r_, z_, p_, q_;
 };

@@ -140,7 +140,11 @@ bool SolverOptions::uses_petsc() const {
   return solver != "symgs" && solver != "amg" && !(solver == "cg" && preconditioner == "amg");
 }
 
-SolverOptions SolverOptions::symmetric_default() { return SolverOptions{}; }
+SolverOptions SolverOptions::symmetric_default() {
+  SolverOptions o;
+  o.preconditioner = "amg"; // vtank's own AMG: faster than BoomerAMG here, no PETSc
+  return o;
+}
 
 SolverOptions SolverOptions::asymmetric_default() {
   SolverOptions o;

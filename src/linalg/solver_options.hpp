@@ -52,7 +52,8 @@ struct SolverOptions {
   /// and unknown values → InputError with "did you mean".
   static SolverOptions from_map(const std::map<std::string, std::string> &values,
                                 const std::string &key_path = "solver");
-  /// Defaults by usage: "symmetric" (CG + BoomerAMG) or "asymmetric" (BiCGStab + bjacobi-ILU).
+  /// Defaults by usage: "symmetric" (CG + vtank's own AMG, docs/linalg-amg.md) or "asymmetric"
+  /// (BiCGStab + bjacobi-ILU).
   static SolverOptions symmetric_default();
   static SolverOptions asymmetric_default();
 };

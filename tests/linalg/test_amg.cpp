@@ -121,7 +121,7 @@ TEST(Amg, AggregatesOfAboutFourIn2DAndEightIn3D) {
   EXPECT_LT(r2, 6.0);
   EXPECT_GT(r3, 7.0);
   EXPECT_LT(r3, 12.0);
-  EXPECT_LE(h2.global_rows(h2.n_levels() - 1), 400);
+  EXPECT_LE(h2.global_rows(h2.n_levels() - 1), 150);
   EXPECT_LT(h3.operator_complexity(), 1.6);
 }
 
