@@ -25,10 +25,11 @@ namespace vtank::linalg {
 /// whose zero pivots (singular Neumann problems) are skipped (a symmetric generalised inverse),
 /// a larger one by 10 symmetric Gauss–Seidel sweeps.
 ///
-/// apply(): one V-cycle, forward Gauss–Seidel pre-smoothing from a zero guess and backward
-/// Gauss–Seidel post-smoothing on every level (processor-local sweeps with a halo refresh, as
-/// SmoothSolver), so the cycle is a fixed symmetric linear operator and may precondition CG.
-/// Collective over the matrix's communicator.
+/// apply(): one cycle, forward Gauss–Seidel pre-smoothing from a zero guess and backward
+/// Gauss–Seidel post-smoothing on every level, the coarse level visited twice (W-cycle) below
+/// level 0 in 2-D and from level 0 in 3-D (the coarsest excepted) (processor-local sweeps with a
+/// halo refresh, as SmoothSolver), so the cycle is a fixed symmetric linear operator and may
+/// precondition CG. Collective over the matrix's communicator.
 class AmgHierarchy {
 public:
   /// Builds aggregates and coarse matrices for `a` (which must stay alive and unchanged until
@@ -37,7 +38,7 @@ public:
   /// Keeps the aggregates and recomputes the Galerkin matrices, smoother diagonals and coarse
   /// factorisation from the new values of `a` (same pattern as the last build).
   void refresh(const CsrMatrix &a);
-  /// z = M⁻¹ r by one V-cycle (owned entries; z need not be initialised).
+  /// z = M⁻¹ r by one cycle (owned entries; z need not be initialised).
   void apply(std::span<const double> r, std::span<double> z);
 
   [[nodiscard]] bool empty() const { return levels_.empty(); }
@@ -60,6 +61,7 @@ private:
     /// level, owned then halo; and the owned cells of each aggregate (CSR-like).
     std::vector<Index> agg, member_ptr, members;
     std::vector<double> inv_diag, x, b, r;
+    std::vector<double> e, b_saved; ///< W-cycle: first correction and right side of a level
   };
   struct Coarsest {
     int n = 0;                       ///< global rows of the coarsest level

@@ -170,9 +170,11 @@ void AmgHierarchy::set_smoother(Level &level) {
     // isolated component of a singular matrix): its row is skipped by the smoother.
     level.inv_diag[i] = d > 0.0 ? 1.0 / d : 0.0;
   }
-  level.x.assign(n + static_cast<std::size_t>(level.pattern->n_halo()), 0.0);
-  level.b.assign(n, 0.0);
-  level.r.assign(n, 0.0);
+  if (level.b.size() != n) {
+    level.x.assign(n + static_cast<std::size_t>(level.pattern->n_halo()), 0.0);
+    for (auto *v : {&level.b, &level.r, &level.e, &level.b_saved})
+      v->assign(n, 0.0);
+  }
 }
 
 void AmgHierarchy::build(const CsrMatrix &a) {

@@ -1,5 +1,5 @@
 #pragma once
-/// Conjugate gradients preconditioned by vtank's own aggregation AMG, or AMG V-cycles alone
+/// Conjugate gradients preconditioned by vtank's own aggregation AMG, or AMG cycles alone
 /// (OpenFOAM's GAMG solver), on a CsrMatrix without PETSc.
 #include "vtank/linalg/amg.hpp"
 #include "vtank/linalg/linear_solver.hpp"
@@ -12,8 +12,8 @@
 namespace vtank::linalg {
 
 /// Solves a symmetric A x = b with options.solver = "cg" (PCG, Saad 2003, "Iterative Methods
-/// for Sparse Linear Systems", Alg. 9.1, one AmgHierarchy V-cycle per iteration) or "amg"
-/// (stationary V-cycle iteration x += M⁻¹(b − A x)). Same stopping rule and OpenFOAM-normalised
+/// for Sparse Linear Systems", Alg. 9.1, one AmgHierarchy cycle per iteration) or "amg"
+/// (stationary cycle iteration x += M⁻¹(b − A x)). Same stopping rule and OpenFOAM-normalised
 /// residual as LinearSolver (SolverOptions), checked after every iteration on the recursively
 /// updated residual; the final residual is recomputed explicitly.
 ///

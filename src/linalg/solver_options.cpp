@@ -81,7 +81,7 @@ void SolverOptions::validate(const std::string &key_path) const {
   };
   if (preconditioner == "amg" && solver != "cg" && solver != "amg" && solver != "symgs")
     bad("preconditioner", "'amg' (vtank's own aggregation AMG) preconditions solver = cg only "
-                          "(or use solver = amg for V-cycles alone)");
+                          "(or use solver = amg for AMG cycles alone)");
   if (!(tolerance >= 0.0))
     bad("tolerance", "must be >= 0");
   if (!(rel_tol >= 0.0 && rel_tol < 1.0))

@@ -12,7 +12,7 @@ const config::Schema<SolverOptions> &solver_options_schema() {
         .one_of(O::solver_names())
         .defaults("cg")
         .doc("Krylov method (direct = LU; symgs = symmetric Gauss-Seidel sweeps, no "
-             "preconditioner, like OpenFOAM's smoothSolver; amg = V-cycles of vtank's own "
+             "preconditioner, like OpenFOAM's smoothSolver; amg = cycles of vtank's own "
              "aggregation AMG alone, like OpenFOAM's GAMG)");
     s.text("preconditioner", &O::preconditioner)
         .one_of(O::preconditioner_names())

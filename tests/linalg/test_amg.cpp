@@ -92,19 +92,19 @@ int amg_iterations(int n, int dim) {
 }
 
 TEST(Amg, IterationsNearlyIndependentOfMeshSize2D) {
-  // 32², 64², 128²: unsmoothed aggregation + symmetric GS V-cycle; iterations grow at most
-  // 1.8x over a 16x increase of unknowns (CG alone: ~4x), and stay below 40 (measured 23, 30,
-  // 36; 3-D 12³, 24³, 40³: 23, 32, 39).
+  // 32², 64², 128²: unsmoothed aggregation + symmetric GS cycle; iterations grow at most
+  // 1.4x over a 16x increase of unknowns (CG alone: ~4x), and stay below 35 (measured 27, 31,
+  // 30; 3-D 12³, 24³, 40³: 23, 28, 28).
   const int i1 = amg_iterations(32, 2), i2 = amg_iterations(64, 2), i3 = amg_iterations(128, 2);
-  EXPECT_LE(i3, 40);
-  EXPECT_LE(static_cast<double>(i3), 1.8 * i1) << i1 << " " << i2 << " " << i3;
-  EXPECT_LE(i2, i3 + 1);
+  EXPECT_LE(i3, 35);
+  EXPECT_LE(static_cast<double>(i3), 1.4 * i1) << i1 << " " << i2 << " " << i3;
+  EXPECT_LE(i2, i3 + 2);
 }
 
 TEST(Amg, IterationsNearlyIndependentOfMeshSize3D) {
   const int i1 = amg_iterations(12, 3), i2 = amg_iterations(24, 3), i3 = amg_iterations(40, 3);
-  EXPECT_LE(i3, 40);
-  EXPECT_LE(static_cast<double>(i3), 1.8 * i1) << i1 << " " << i2 << " " << i3;
+  EXPECT_LE(i3, 35);
+  EXPECT_LE(static_cast<double>(i3), 1.4 * i1) << i1 << " " << i2 << " " << i3;
 }
 
 TEST(Amg, AggregatesOfAboutFourIn2DAndEightIn3D) {
