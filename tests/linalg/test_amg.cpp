@@ -1,6 +1,6 @@
 // vtank's own aggregation AMG (preconditioner = "amg" with cg, solver = "amg"): CG+AMG
 // iterations nearly independent of h on 2-D and 3-D Poisson, the same solution as CG+BoomerAMG
-// and LU, aggregates of ~4 (2-D) / ~8 (3-D) cells, singular closed-domain (Neumann) matrices,
+// and LU, aggregates of ~5 (2-D) / ~10 (3-D) cells, singular closed-domain (Neumann) matrices,
 // rejection of non-symmetric matrices, aggregate reuse, and no PETSc initialisation.
 #include "poisson_grid.hpp"
 #include "vtank/core/error.hpp"
@@ -107,7 +107,7 @@ TEST(Amg, IterationsNearlyIndependentOfMeshSize3D) {
   EXPECT_LE(static_cast<double>(i3), 1.4 * i1) << i1 << " " << i2 << " " << i3;
 }
 
-TEST(Amg, AggregatesOfAboutFourIn2DAndEightIn3D) {
+TEST(Amg, AggregatesOfAboutFiveIn2DAndTenIn3D) {
   Poisson s2(64, 64, 1), s3(24, 24, 24);
   AmgHierarchy h2, h3;
   h2.build(s2.a);
@@ -139,7 +139,7 @@ TEST(Amg, SolutionEqualsBoomerAmgAndLu) {
   EXPECT_LT(max_diff(x_amg, x_hypre, false), 1e-9 * scale);
 }
 
-TEST(Amg, StandaloneVCyclesConverge) {
+TEST(Amg, StandaloneCyclesConverge) {
   Poisson s(40, 40, 1);
   std::vector<double> x(s.b.size(), 0.0), x_lu(x);
   LinearSolver amg(options("amg", "none", 1e-10));
