@@ -12,12 +12,14 @@
 #include "vtank/flow/case/cfd_case.hpp"
 #include "vtank/linalg/petsc_session.hpp"
 #include "vtank/mesh/partition.hpp"
+#include "vtank/par/communicator.hpp"
 
 #include <fmt/format.h>
 
 #include <chrono>
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 namespace vtank::apps {
@@ -103,11 +105,17 @@ bool finite(const flow::StepReport &r) {
 }
 
 int run(const CfdOptions &o) {
-  linalg::PetscSession::ensure();
+  const par::MpiSession mpi(nullptr, nullptr);
   const auto comm = par::Communicator::world();
   const auto document = load_case(o.input);
   toml::table resolved;
   const flow::CfdCase c = flow::parse_cfd_case(document.root(), &resolved);
+  // PETSc only when a linear solver of the case uses it (symgs, amg and cg + amg do not); the
+  // guard is released before MPI is finalised.
+  std::optional<linalg::PetscSession> petsc;
+  if (c.run.momentum_solver.uses_petsc() || c.run.pressure_solver.uses_petsc()) {
+    petsc.emplace();
+  }
   // The whole mesh lives only until it is distributed (each rank then keeps its part alone).
   auto global = std::make_unique<mesh::PolyMesh>(flow::build_case_mesh(c.mesh));
   const Index global_cells = global->n_cells();
