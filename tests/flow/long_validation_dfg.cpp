@@ -43,10 +43,16 @@ double relative(double value, double reference) {
 
 } // namespace
 
+// 2D-1 on level 4 (229 376 cells), the coarsest level of the family that meets the bar: level 3
+// has C_L +0.61 % (docs/flow-verification.md). One rank, about 4 000 SIMPLEC iterations.
 TEST(ValidationDFG, Steady2D1) {
   const double cd_ref = 5.57953523384, cl_ref = 0.010618948146, dp_ref = 0.11752016697;
-  CaseRun run("13_dfg_2d1", {});
+  CaseRun run("13_dfg_2d1", {"mesh.level=4"});
   run.run();
+  // The bar is on the iteration-converged solution (on level 3 C_L is still 0.1 % off at
+  // residuals 1e-6).
+  EXPECT_LT(run.last.residual_u, run.c.run.tolerance) << "not converged in " << run.steps;
+  EXPECT_LT(run.last.residual_p, run.c.run.tolerance) << "not converged in " << run.steps;
   const auto c = coefficients(run, probes_of(run));
   std::printf("[dfg 2D-1] level %d, %d cells, %d iterations (res u %.2e, p %.2e), %.1f s: C_D "
               "%.5f (%.3f %%), C_L %.5f (%.2f %%), dp %.5f (%.3f %%)\n",
