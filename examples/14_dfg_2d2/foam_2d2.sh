@@ -3,13 +3,15 @@
 # the side-by-side comparison in docs/flow-verification.md. PISO mode (1 outer iteration, 2
 # correctors, 1 non-orthogonal corrector, momentum predictor), backward (BDF2) in time, central
 # (Gauss linear) convection, fixed Δt; C_D, C_L every step from forceCoeffs.
-#   examples/14_dfg_2d2/foam_2d2.sh BUILD_DIR CASE_DIR LEVEL DT END_TIME
+#   examples/14_dfg_2d2/foam_2d2.sh BUILD_DIR CASE_DIR LEVEL DT END_TIME [N_OUTER]
+# N_OUTER (default 1 = PISO) > 1 runs PIMPLE with that many outer iterations per step (no
+# under-relaxation), the outer-converged scheme that vtank's example uses.
 #   python3 examples/14_dfg_2d2/dfg_stats.py CASE_DIR/postProcessing/coeffs/0/coefficient.dat 5
 # Needs flow_mesh_export (cmake --build BUILD_DIR --target flow_mesh_export) and OpenFOAM on PATH.
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 bench=$here/../../bench/flow
-build=$1 case=$2 level=$3 dt=$4 end=$5
+build=$1 case=$2 level=$3 dt=$4 end=$5 outer=${6:-1}
 # shellcheck source=../../bench/flow/foam_cases.sh
 source "$bench/foam_cases.sh"
 mkdir -p "$case/system" "$case/constant" "$case/0"
@@ -34,7 +36,7 @@ solvers {
   U { solver smoothSolver; smoother symGaussSeidel; tolerance 1e-8; relTol 0; }
   UFinal { \$U; }
 }
-PIMPLE { nOuterCorrectors 1; nCorrectors 2; nNonOrthogonalCorrectors 1; momentumPredictor yes; }
+PIMPLE { nOuterCorrectors $outer; nCorrectors 2; nNonOrthogonalCorrectors 1; momentumPredictor yes; }
 EOT
 } > "$case/system/fvSolution"
 cat >> "$case/system/controlDict" <<EOT

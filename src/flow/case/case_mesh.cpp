@@ -83,7 +83,7 @@ mesh::PolyMesh build_case_mesh(const MeshSettings &s) {
                          s.thickness, cell_kind(s.cell_kind));
   } else if (s.generator == "dfg_cylinder") {
 #ifdef VTANK_FLOW_HAS_DFG_MESH
-    m = mesh::dfg_cylinder_2d(s.level, s.thickness);
+    m = mesh::dfg_cylinder_2d(s.level, {s.around, s.radial, s.wake}, s.thickness);
 #else
     throw InputError("mesh generator 'dfg_cylinder' is not built into this vtank");
 #endif

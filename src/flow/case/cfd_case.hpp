@@ -40,7 +40,9 @@ struct MeshSettings {
   double length = 1.0, height = 1.0, thickness = 0.1; ///< cavity/channel size [m]
   double wall_grading = 1.0;                          ///< channel: centre/wall cell size
   int level = 0;                                      ///< dfg_cylinder refinement level
-  std::string cell_kind = "hexahedra";                ///< hexahedra | prisms | tetrahedra
+  /// dfg_cylinder: cell-count factors around the cylinder, across the ring, along the wake
+  double around = 1.0, radial = 1.0, wake = 1.0;
+  std::string cell_kind = "hexahedra"; ///< hexahedra | prisms | tetrahedra
   double distortion = 0.0; ///< random interior point motion (fraction of the edge length)
 };
 

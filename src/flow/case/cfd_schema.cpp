@@ -87,6 +87,19 @@ config::Schema<MeshSettings> mesh_schema() {
       .defaults(0)
       .doc("dfg_cylinder: refinement level "
            "(cells double per direction)");
+  s.number("around", &M::around)
+      .range(0.0625, 16.0)
+      .defaults(1.0)
+      .doc("dfg_cylinder: factor on the cells around the cylinder and along the wake's core rows "
+           "(mesh::DfgRefinement)");
+  s.number("radial", &M::radial)
+      .range(0.0625, 16.0)
+      .defaults(1.0)
+      .doc("dfg_cylinder: factor on the cells across the O-grid ring");
+  s.number("wake", &M::wake)
+      .range(0.0625, 16.0)
+      .defaults(1.0)
+      .doc("dfg_cylinder: factor on the streamwise cells downstream of the cylinder");
   s.text("cell_kind", &M::cell_kind)
       .one_of({"hexahedra", "prisms", "tetrahedra"})
       .defaults("hexahedra")
@@ -103,17 +116,22 @@ config::Schema<MeshSettings> mesh_schema() {
       require(t, {"file"}, "(generator = \"file\" reads a mesh file)");
       forbid(t,
              {"lower", "upper", "grading", "two_d", "cells", "length", "height", "thickness",
-              "wall_grading", "level", "cell_kind"},
+              "wall_grading", "level", "cell_kind", "around", "radial", "wake"},
              why);
     } else {
       forbid(t, {"file"}, why);
     }
     if (m.generator == "box") {
-      forbid(t, {"length", "height", "thickness", "wall_grading", "level"}, why);
+      forbid(t,
+             {"length", "height", "thickness", "wall_grading", "level", "around", "radial", "wake"},
+             why);
     } else if (m.generator == "cavity") {
-      forbid(t, {"lower", "upper", "grading", "two_d", "height", "wall_grading", "level"}, why);
+      forbid(t,
+             {"lower", "upper", "grading", "two_d", "height", "wall_grading", "level", "around",
+              "radial", "wake"},
+             why);
     } else if (m.generator == "channel") {
-      forbid(t, {"lower", "upper", "grading", "two_d", "level"}, why);
+      forbid(t, {"lower", "upper", "grading", "two_d", "level", "around", "radial", "wake"}, why);
     } else if (m.generator == "dfg_cylinder") {
       forbid(t,
              {"lower", "upper", "grading", "two_d", "cells", "length", "height", "wall_grading",
