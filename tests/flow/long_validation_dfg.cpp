@@ -68,17 +68,19 @@ TEST(ValidationDFG, Periodic2D2) {
     cd.add(run.solver->time(), c.cd);
     cl.add(run.solver->time(), c.cl);
   });
-  // The last half of the run is periodic (shedding starts within ~2 s from rest).
-  const double from = 0.5 * run.c.run.end_time;
+  // Statistics over the last 1.5 s (≈ 4.5 periods): from rest the C_L peaks saturate by then
+  // to < 0.3 % per period (docs/flow-verification.md, DFG 2D-2).
+  const double from = run.c.run.end_time - 1.5;
   const auto period = cl.period(from);
   ASSERT_TRUE(period.has_value()) << "no shedding: C_L has no period after t = " << from;
   const double diameter = 0.1, mean_velocity = 1.0;
   const double st = diameter / (mean_velocity * *period);
-  std::printf("[dfg 2D-2] level %d, %d cells, %d steps, %.1f s: St %.5f (%.2f %%), C_D,max %.5f "
-              "(%.2f %%), C_L,max %.5f (%.2f %%)\n",
-              run.c.mesh.level, run.mesh.n_cells(), run.steps, run.wall_s, st,
-              100 * relative(st, st_ref), cd.max(from), 100 * relative(cd.max(from), cd_max_ref),
-              cl.max(from), 100 * relative(cl.max(from), cl_max_ref));
+  std::printf("[dfg 2D-2] level %d (around %g, radial %g, wake %g), %d cells, %d steps, %.1f s: "
+              "St %.5f (%.2f %%), C_D,max %.5f (%.2f %%), C_L,max %.5f (%.2f %%)\n",
+              run.c.mesh.level, run.c.mesh.around, run.c.mesh.radial, run.c.mesh.wake,
+              run.mesh.n_cells(), run.steps, run.wall_s, st, 100 * relative(st, st_ref),
+              cd.max(from), 100 * relative(cd.max(from), cd_max_ref), cl.max(from),
+              100 * relative(cl.max(from), cl_max_ref));
   EXPECT_LT(relative(st, st_ref), 0.01);
   EXPECT_LT(relative(cd.max(from), cd_max_ref), 0.01);
   EXPECT_LT(relative(cl.max(from), cl_max_ref), 0.01);
