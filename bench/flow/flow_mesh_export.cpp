@@ -1,6 +1,6 @@
 // Writes vtank's generated benchmark meshes as OpenFOAM polyMesh directories, so that OpenFOAM
 // runs on exactly the cells vtank uses, and prints their quality figures (compare checkMesh).
-//   flow_mesh_export dfg LEVEL CASE_DIR [DEPTH=0.1]        DFG 2-D cylinder channel
+//   flow_mesh_export dfg LEVEL CASE_DIR [DEPTH=0.1 [AROUND RADIAL WAKE]]   DFG 2-D channel
 //   flow_mesh_export extrude FOAM_CASE LAYERS DEPTH CASE_DIR   2-D OpenFOAM mesh → 3-D layers
 #include "vtank/core/error.hpp"
 #include "vtank/mesh/dfg_mesh.hpp"
@@ -18,14 +18,18 @@ int main(int argc, char **argv) {
     PolyMesh mesh;
     std::string out;
     if (mode == "dfg" && argc >= 4) {
-      mesh = dfg_cylinder_2d(std::stoi(argv[2]), argc > 4 ? std::stod(argv[4]) : 0.1);
+      DfgRefinement refinement;
+      if (argc >= 8)
+        refinement = {std::stod(argv[5]), std::stod(argv[6]), std::stod(argv[7])};
+      mesh = dfg_cylinder_2d(std::stoi(argv[2]), refinement, argc > 4 ? std::stod(argv[4]) : 0.1);
       out = argv[3];
     } else if (mode == "extrude" && argc >= 6) {
       mesh = extrude_2d(read_foam_mesh(argv[2]), std::stoi(argv[3]), std::stod(argv[4]));
       out = argv[5];
     } else {
-      std::fprintf(stderr, "usage: flow_mesh_export dfg LEVEL CASE_DIR [DEPTH]\n"
-                           "       flow_mesh_export extrude FOAM_CASE LAYERS DEPTH CASE_DIR\n");
+      std::fprintf(stderr,
+                   "usage: flow_mesh_export dfg LEVEL CASE_DIR [DEPTH [AROUND RADIAL WAKE]]\n"
+                   "       flow_mesh_export extrude FOAM_CASE LAYERS DEPTH CASE_DIR\n");
       return 2;
     }
     write_foam_mesh(mesh, out + "/constant/polyMesh");

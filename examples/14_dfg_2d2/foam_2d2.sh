@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # OpenFOAM v1912 pimpleFoam run of DFG 2D-2 (Re 100) on vtank's dfg_cylinder_2d(LEVEL) cells, for
-# the side-by-side comparison in docs/flow-verification.md. PISO mode (1 outer iteration, 2
+# the side-by-side comparison in docs/flow-verification.md. by default PISO (1 outer iteration, 2
 # correctors, 1 non-orthogonal corrector, momentum predictor), backward (BDF2) in time, central
 # (Gauss linear) convection, fixed Δt; C_D, C_L every step from forceCoeffs.
 #   examples/14_dfg_2d2/foam_2d2.sh BUILD_DIR CASE_DIR LEVEL DT END_TIME [N_OUTER]
