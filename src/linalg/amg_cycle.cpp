@@ -1,6 +1,7 @@
 // AmgHierarchy V-cycle and coarsest-level dense solve (amg.hpp).
 #include "vtank/core/error.hpp"
 #include "vtank/linalg/amg.hpp"
+#include "vtank/linalg/gauss_seidel.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -20,31 +21,6 @@ constexpr double correction_scale = 1.5;
 void mpi_check(int rc, const char *what) {
   if (rc != MPI_SUCCESS)
     throw RunError(std::string("AmgHierarchy: ") + what + " failed");
-}
-
-/// One Gauss–Seidel sweep over the owned rows (x holds owned then halo values):
-/// x_i += (b_i − Σ_k a_ik x_k) / a_ii, the current x_i included in the sum.
-void gs_sweep(const CsrMatrix &a, std::span<const double> b, std::span<const double> inv,
-              std::span<double> x, bool forward) {
-  const auto &p = a.pattern();
-  const Position *rp = p.row_ptr().data();
-  const Index *cols = p.local_cols().data();
-  const double *vals = a.values().data();
-  double *xd = x.data();
-  const auto n = static_cast<std::ptrdiff_t>(p.n_rows());
-  auto row = [&](std::ptrdiff_t i) {
-    double s = b[static_cast<std::size_t>(i)];
-    for (auto k = rp[i]; k < rp[i + 1]; ++k)
-      s -= vals[k] * xd[cols[k]];
-    xd[i] += s * inv[static_cast<std::size_t>(i)];
-  };
-  if (forward) {
-    for (std::ptrdiff_t i = 0; i < n; ++i)
-      row(i);
-  } else {
-    for (std::ptrdiff_t i = n - 1; i >= 0; --i)
-      row(i);
-  }
 }
 
 /// Residual b − A x after one forward sweep from x = 0 with zero halo values: the sweep solved
@@ -156,9 +132,9 @@ void AmgHierarchy::solve_coarsest(Level &c) {
     // Symmetric Gauss–Seidel iterations from zero: still a fixed symmetric operator.
     std::fill(c.x.begin(), c.x.end(), 0.0);
     for (int s = 0; s < coarsest_sweeps; ++s) {
-      gs_sweep(*c.a, c.b, c.inv_diag, c.x, true);
+      detail::gauss_seidel_sweep(*c.a, c.b, c.inv_diag, c.x, true);
       c.halo.exchange(c.x);
-      gs_sweep(*c.a, c.b, c.inv_diag, c.x, false);
+      detail::gauss_seidel_sweep(*c.a, c.b, c.inv_diag, c.x, false);
       c.halo.exchange(c.x);
     }
     return;
@@ -200,7 +176,7 @@ void AmgHierarchy::cycle(std::size_t l) {
   }
   const auto n = static_cast<std::size_t>(f.pattern->n_rows());
   std::fill(f.x.begin(), f.x.end(), 0.0);
-  gs_sweep(*f.a, f.b, f.inv_diag, f.x, true);
+  detail::gauss_seidel_sweep(*f.a, f.b, f.inv_diag, f.x, true);
   f.halo.exchange(f.x);
   upper_residual(*f.a, f.x, f.r);
   // Residual restricted by summing over each aggregate (P^T r).
@@ -234,7 +210,7 @@ void AmgHierarchy::cycle(std::size_t l) {
   for (std::size_t i = 0; i < n; ++i)
     f.x[i] += correction_scale * c.x[static_cast<std::size_t>(f.agg[i])];
   f.halo.exchange(f.x);
-  gs_sweep(*f.a, f.b, f.inv_diag, f.x, false);
+  detail::gauss_seidel_sweep(*f.a, f.b, f.inv_diag, f.x, false);
 }
 
 void AmgHierarchy::apply(std::span<const double> r, std::span<double> z) {

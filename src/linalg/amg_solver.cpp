@@ -3,20 +3,15 @@
 #include "vtank/core/error.hpp"
 #include "vtank/linalg/value_fingerprint.hpp"
 
+#include "vtank/linalg/gauss_seidel.hpp"
 #include <algorithm>
 #include <chrono>
+
 #include <cmath>
 #include <string>
 
 namespace vtank::linalg {
 namespace {
-
-void sum_over_ranks(const CsrPattern &p, double *v, int n) {
-  if (!p.is_distributed())
-    return;
-  if (MPI_Allreduce(MPI_IN_PLACE, v, n, MPI_DOUBLE, MPI_SUM, p.layout().comm) != MPI_SUCCESS)
-    throw RunError("AmgSolver: MPI_Allreduce failed");
-}
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -36,7 +31,7 @@ bool is_symmetric(const CsrMatrix &a) {
     if (std::abs(au - al) > 1e-10 * std::max(std::abs(au), std::abs(al)))
       bad += 1.0;
   }
-  sum_over_ranks(p, &bad, 1);
+  detail::sum_over_ranks(p, &bad, 1, "AmgSolver");
   return bad == 0.0;
 }
 
@@ -47,7 +42,7 @@ double AmgSolver::residual(const CsrMatrix &a, std::span<const double> b) {
     r_[i] = b[i] - r_[i];
     s += std::abs(r_[i]);
   }
-  sum_over_ranks(a.pattern(), &s, 1);
+  detail::sum_over_ranks(a.pattern(), &s, 1, "AmgSolver");
   return s;
 }
 
@@ -74,7 +69,7 @@ void AmgSolver::prepare(const CsrMatrix &a, const SolverOptions &o, SolveReport 
       // Same values reassembled (e.g. PISO's second corrector): keep everything (all ranks
       // decide together).
       double differs = fp != last_fingerprint_ ? 1.0 : 0.0;
-      sum_over_ranks(a.pattern(), &differs, 1);
+      detail::sum_over_ranks(a.pattern(), &differs, 1, "AmgSolver");
       changed = differs > 0.0;
     }
     last_fingerprint_ = fp;
@@ -116,7 +111,7 @@ SolveReport AmgSolver::solve(const CsrMatrix &a, std::span<const double> b, std:
   double sums[4] = {0.0, 0.0, 0.0, 0.0};
   for (std::size_t i = 0; i < n; ++i)
     sums[0] += x_[i];
-  sum_over_ranks(p, sums, 1);
+  detail::sum_over_ranks(p, sums, 1, "AmgSolver");
   const double xbar = sums[0] / static_cast<double>(p.n_global_rows());
   a.multiply(x_, q_);
   for (std::size_t i = 0; i < n; ++i) {
@@ -128,7 +123,7 @@ SolveReport AmgSolver::solve(const CsrMatrix &a, std::span<const double> b, std:
     sums[2] += std::abs(b[i] - xbar * rowsum);
     sums[3] += std::abs(r_[i]);
   }
-  sum_over_ranks(p, sums + 1, 3);
+  detail::sum_over_ranks(p, sums + 1, 3, "AmgSolver");
   const double norm_factor = sums[1] + sums[2] + 1e-20;
   rep.initial_residual = sums[3] / norm_factor;
   rep.final_residual = rep.initial_residual;
@@ -159,7 +154,7 @@ SolveReport AmgSolver::solve(const CsrMatrix &a, std::span<const double> b, std:
       double rz = 0.0;
       for (std::size_t i = 0; i < n; ++i)
         rz += r_[i] * z_[i];
-      sum_over_ranks(p, &rz, 1);
+      detail::sum_over_ranks(p, &rz, 1, "AmgSolver");
       const double beta = it == 0 ? 0.0 : rz / rz_old;
       for (std::size_t i = 0; i < n; ++i)
         p_[i] = z_[i] + beta * p_[i];
@@ -168,7 +163,7 @@ SolveReport AmgSolver::solve(const CsrMatrix &a, std::span<const double> b, std:
       double pq = 0.0;
       for (std::size_t i = 0; i < n; ++i)
         pq += p_[i] * q_[i];
-      sum_over_ranks(p, &pq, 1);
+      detail::sum_over_ranks(p, &pq, 1, "AmgSolver");
       if (!(pq > 0.0) || !(rz > 0.0)) {
         rep.reason = "breakdown (p·Ap or r·z not positive)";
         break;
@@ -180,7 +175,7 @@ SolveReport AmgSolver::solve(const CsrMatrix &a, std::span<const double> b, std:
         r_[i] -= alpha * q_[i];
         r1 += std::abs(r_[i]);
       }
-      sum_over_ranks(p, &r1, 1);
+      detail::sum_over_ranks(p, &r1, 1, "AmgSolver");
       rz_old = rz;
       ++it;
       rep.final_residual = r1 / norm_factor;

@@ -1,4 +1,5 @@
 #include "vtank/linalg/smooth_solver.hpp"
+#include "vtank/linalg/gauss_seidel.hpp"
 
 #include "vtank/core/error.hpp"
 
@@ -8,42 +9,9 @@
 #include <string>
 
 namespace vtank::linalg {
-namespace {
-
-void sum_over_ranks(const CsrPattern &p, double *v, int n) {
-  if (!p.is_distributed())
-    return;
-  if (MPI_Allreduce(MPI_IN_PLACE, v, n, MPI_DOUBLE, MPI_SUM, p.layout().comm) != MPI_SUCCESS)
-    throw RunError("SmoothSolver: MPI_Allreduce failed");
-}
-
-} // namespace
 
 void SmoothSolver::sweep(const CsrMatrix &a, std::span<const double> b, bool forward) {
-  const auto rp = pattern_->row_ptr();
-  const auto cols = pattern_->local_cols();
-  const auto vals = a.values();
-  const auto n = static_cast<std::ptrdiff_t>(a.n_rows());
-  double *x = x_.data();
-  const double *inv = inv_diag_.data();
-  // x_i += (b_i − Σ_k a_ik x_k) / a_ii: the Gauss–Seidel update with the current x_i included in
-  // the sum, so that the inner loop needs no test for the diagonal.
-  auto row = [&](std::ptrdiff_t i) {
-    const auto iu = static_cast<std::size_t>(i);
-    double s = b[iu];
-    for (auto k = rp[iu]; k < rp[iu + 1]; ++k) {
-      const auto ku = static_cast<std::size_t>(k);
-      s -= vals[ku] * x[static_cast<std::size_t>(cols[ku])];
-    }
-    x[iu] += s * inv[iu];
-  };
-  if (forward) {
-    for (std::ptrdiff_t i = 0; i < n; ++i)
-      row(i);
-  } else {
-    for (std::ptrdiff_t i = n - 1; i >= 0; --i)
-      row(i);
-  }
+  detail::gauss_seidel_sweep(a, b, inv_diag_, x_, forward);
 }
 
 double SmoothSolver::residual_norm(const CsrMatrix &a, std::span<const double> b) const {
@@ -59,7 +27,7 @@ double SmoothSolver::residual_norm(const CsrMatrix &a, std::span<const double> b
     }
     r += std::abs(s);
   }
-  sum_over_ranks(*pattern_, &r, 1);
+  detail::sum_over_ranks(*pattern_, &r, 1, "SmoothSolver");
   return r;
 }
 
@@ -89,7 +57,7 @@ SolveReport SmoothSolver::solve(const CsrMatrix &a, std::span<const double> b, s
   double sums[4] = {0.0, 0.0, 0.0, 0.0}; // Σx, then Σ|Ax − Ax̄|, Σ|b − Ax̄|, Σ|b − Ax|
   for (std::size_t i = 0; i < n; ++i)
     sums[0] += x_[i];
-  sum_over_ranks(*pattern_, sums, 1);
+  detail::sum_over_ranks(*pattern_, sums, 1, "SmoothSolver");
   const double xbar = sums[0] / static_cast<double>(pattern_->n_global_rows());
   int zero_diag = 0;
   for (std::size_t i = 0; i < n; ++i) {
@@ -107,7 +75,7 @@ SolveReport SmoothSolver::solve(const CsrMatrix &a, std::span<const double> b, s
     sums[3] += std::abs(b[i] - ax);
   }
   double flags[4] = {sums[1], sums[2], sums[3], static_cast<double>(zero_diag)};
-  sum_over_ranks(*pattern_, flags, 4);
+  detail::sum_over_ranks(*pattern_, flags, 4, "SmoothSolver");
   if (flags[3] > 0.0)
     throw RunError("symgs solve for '" + rep.field + "': zero diagonal entry");
   const double norm_factor = flags[0] + flags[1] + 1e-20;
