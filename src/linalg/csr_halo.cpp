@@ -70,46 +70,50 @@ CsrHalo::CsrHalo(const CsrPattern &pattern) : comm_(pattern.layout().comm) {
     neighbours_.push_back(std::move(nb));
 }
 
-void CsrHalo::exchange(std::span<double> x) const {
+void CsrHalo::exchange(std::span<double> x, int n_components) const {
   if (neighbours_.empty())
     return;
+  const auto nc = static_cast<std::size_t>(n_components);
   std::size_t n_send = 0, n_recv = 0;
   for (const auto &nb : neighbours_) {
-    n_send += nb.send_rows.size();
-    n_recv += nb.recv_slots.size();
+    n_send += nc * nb.send_rows.size();
+    n_recv += nc * nb.recv_slots.size();
   }
   send_buf_.resize(n_send);
   recv_buf_.resize(n_recv);
-  std::vector<MPI_Request> requests;
+  auto &requests = requests_; // kept between calls: no allocation per exchange
+  requests.clear();
   requests.reserve(2 * neighbours_.size());
   std::size_t so = 0, ro = 0;
   for (const auto &nb : neighbours_) {
     if (!nb.recv_slots.empty()) {
       requests.emplace_back();
-      mpi_check(MPI_Irecv(recv_buf_.data() + ro, static_cast<int>(nb.recv_slots.size()), MPI_DOUBLE,
-                          nb.rank, 31, comm_, &requests.back()),
+      mpi_check(MPI_Irecv(recv_buf_.data() + ro, static_cast<int>(nc * nb.recv_slots.size()),
+                          MPI_DOUBLE, nb.rank, 31, comm_, &requests.back()),
                 "MPI_Irecv");
-      ro += nb.recv_slots.size();
+      ro += nc * nb.recv_slots.size();
     }
   }
   for (const auto &nb : neighbours_) {
     if (nb.send_rows.empty())
       continue;
     for (std::size_t j = 0; j < nb.send_rows.size(); ++j)
-      send_buf_[so + j] = x[static_cast<std::size_t>(nb.send_rows[j])];
+      for (std::size_t k = 0; k < nc; ++k)
+        send_buf_[so + nc * j + k] = x[nc * static_cast<std::size_t>(nb.send_rows[j]) + k];
     requests.emplace_back();
-    mpi_check(MPI_Isend(send_buf_.data() + so, static_cast<int>(nb.send_rows.size()), MPI_DOUBLE,
-                        nb.rank, 31, comm_, &requests.back()),
+    mpi_check(MPI_Isend(send_buf_.data() + so, static_cast<int>(nc * nb.send_rows.size()),
+                        MPI_DOUBLE, nb.rank, 31, comm_, &requests.back()),
               "MPI_Isend");
-    so += nb.send_rows.size();
+    so += nc * nb.send_rows.size();
   }
   mpi_check(MPI_Waitall(static_cast<int>(requests.size()), requests.data(), MPI_STATUSES_IGNORE),
             "MPI_Waitall");
   ro = 0;
   for (const auto &nb : neighbours_) {
     for (std::size_t j = 0; j < nb.recv_slots.size(); ++j)
-      x[static_cast<std::size_t>(nb.recv_slots[j])] = recv_buf_[ro + j];
-    ro += nb.recv_slots.size();
+      for (std::size_t k = 0; k < nc; ++k)
+        x[nc * static_cast<std::size_t>(nb.recv_slots[j]) + k] = recv_buf_[ro + nc * j + k];
+    ro += nc * nb.recv_slots.size();
   }
 }
 

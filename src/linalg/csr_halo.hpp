@@ -19,7 +19,10 @@ public:
   explicit CsrHalo(const CsrPattern &pattern);
 
   /// x: n_rows + n_halo entries; the halo entries are overwritten.
-  void exchange(std::span<double> x) const;
+  void exchange(std::span<double> x) const { exchange(x, 1); }
+  /// x: n_components consecutive values per row ((n_rows + n_halo) · n_components entries, row i
+  /// component k at x[i · n_components + k]); one message per neighbour for all components.
+  void exchange(std::span<double> x, int n_components) const;
   [[nodiscard]] bool empty() const { return neighbours_.empty(); }
 
 private:
@@ -31,6 +34,7 @@ private:
   MPI_Comm comm_ = MPI_COMM_SELF;
   std::vector<Neighbour> neighbours_;
   mutable std::vector<double> send_buf_, recv_buf_;
+  mutable std::vector<MPI_Request> requests_;
 };
 
 } // namespace vtank::linalg

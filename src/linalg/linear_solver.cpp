@@ -436,6 +436,38 @@ LinearSolver::~LinearSolver() = default;
 LinearSolver::LinearSolver(LinearSolver &&) noexcept = default;
 LinearSolver &LinearSolver::operator=(LinearSolver &&) noexcept = default;
 
+std::array<SolveReport, 3>
+LinearSolver::solve_components(CsrMatrix &a, std::span<const double> diag,
+                               std::span<const double> b, std::span<double> x,
+                               std::array<bool, 3> active, std::string_view field) {
+  const auto n = static_cast<std::size_t>(a.n_rows());
+  if (b.size() < 3 * n || x.size() < 3 * n || diag.size() < 3 * n)
+    throw RunError("LinearSolver::solve_components: vector size mismatch");
+  if (options_.solver == "symgs")
+    return impl_->smoother.solve_components(a, diag, b, x, active, options_, field);
+  std::array<SolveReport, 3> rep;
+  std::vector<double> bk(n), xk(n);
+  for (std::size_t k = 0; k < 3; ++k) {
+    const std::string name = std::string(field) + "xyz"[k];
+    if (!active[k]) {
+      rep[k].field = name;
+      rep[k].converged = true;
+      rep[k].reason = "component not solved";
+      continue;
+    }
+    auto vals = a.values();
+    for (std::size_t i = 0; i < n; ++i) {
+      vals[static_cast<std::size_t>(a.pattern().diag_pos(static_cast<Index>(i)))] = diag[3 * i + k];
+      bk[i] = b[3 * i + k];
+      xk[i] = x[3 * i + k];
+    }
+    rep[k] = solve(a, bk, xk, name);
+    for (std::size_t i = 0; i < n; ++i)
+      x[3 * i + k] = xk[i];
+  }
+  return rep;
+}
+
 SolveReport LinearSolver::solve(const CsrMatrix &m, std::span<const double> b, std::span<double> x,
                                 std::string_view field) {
   auto &s = *impl_;

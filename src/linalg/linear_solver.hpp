@@ -3,6 +3,7 @@
 #include "vtank/linalg/csr_matrix.hpp"
 #include "vtank/linalg/solver_options.hpp"
 
+#include <array>
 #include <memory>
 #include <span>
 #include <string>
@@ -51,6 +52,17 @@ public:
   /// a Krylov breakdown is reported (converged = false), not thrown.
   SolveReport solve(const CsrMatrix &a, std::span<const double> b, std::span<double> x,
                     std::string_view field = "");
+
+  /// The components k with active[k] of a vector equation sharing the off-diagonal entries of
+  /// `a`: A_k x_k = b_k with the diagonal diag[3i + k]; b, x, diag hold 3 values per owned row
+  /// (row i component k at [3i + k], as a std::vector<Vec3>). symgs sweeps all components in one
+  /// pass over the matrix (SmoothSolver::solve_components; bit-identical to separate solves);
+  /// other solvers write each diagonal into `a` and solve the components one after the other
+  /// (a then holds the last active component's diagonal). report[k].field = field + "xyz"[k].
+  std::array<SolveReport, 3> solve_components(CsrMatrix &a, std::span<const double> diag,
+                                              std::span<const double> b, std::span<double> x,
+                                              std::array<bool, 3> active,
+                                              std::string_view field = "U");
 
   [[nodiscard]] const SolverOptions &options() const { return options_; }
 

@@ -4,6 +4,7 @@
 #include "vtank/linalg/csr_halo.hpp"
 #include "vtank/linalg/linear_solver.hpp"
 
+#include <array>
 #include <memory>
 #include <span>
 #include <string_view>
@@ -25,6 +26,20 @@ public:
   SolveReport solve(const CsrMatrix &a, std::span<const double> b, std::span<double> x,
                     const SolverOptions &options, std::string_view field = "");
 
+  /// The three components of a vector equation at once (e.g. momentum): component k solves
+  /// A_k x_k = b_k, where A_k has the off-diagonal entries of `a` and the diagonal diag[3i + k]
+  /// (a's own diagonal entries are not read). b, x, diag: 3 values per owned row, row i
+  /// component k at [3i + k]. Components with active[k] false are left untouched (report with
+  /// 0 iterations). Each component keeps its own stopping rule and sweep count, and the result
+  /// is bit-identical to three solve() calls with the diagonal written into `a`, but each sweep
+  /// reads the matrix once for all components and sends one halo message per neighbour.
+  /// report[k].field = field + "xyz"[k].
+  std::array<SolveReport, 3> solve_components(const CsrMatrix &a, std::span<const double> diag,
+                                              std::span<const double> b, std::span<double> x,
+                                              std::array<bool, 3> active,
+                                              const SolverOptions &options,
+                                              std::string_view field = "U");
+
 private:
   /// Σ|b − A x| over all ranks (halo of x_ current).
   double residual_norm(const CsrMatrix &a, std::span<const double> b) const;
@@ -32,6 +47,7 @@ private:
   std::shared_ptr<const CsrPattern> pattern_;
   CsrHalo halo_;
   std::vector<double> x_, inv_diag_;
+  std::vector<double> x3_, inv3_; ///< solve_components: 3 values per row (owned then halo)
 };
 
 } // namespace vtank::linalg

@@ -2,7 +2,8 @@
 // CsrHalo): the halo exchange delivers the owners' values, and the distributed solve (block
 // Jacobi across ranks) meets the tolerance and gives the serial solution and the distributed
 // Krylov solution (CG+BoomerAMG, BiCGStab+block-Jacobi ILU), for the SPD Poisson and a
-// non-symmetric upwind matrix. Run by ctest on 1 and 2 ranks:  mpiexec -n 2
+// non-symmetric upwind matrix; solve_components (three components per sweep) is bit-identical
+// to separate distributed solves. Run by ctest on 1 and 2 ranks:  mpiexec -n 2
 // build/tests/linalg/linalg_mpi_smooth_solver
 #include "poisson_grid.hpp"
 #include "vtank/linalg/csr_halo.hpp"
@@ -129,15 +130,46 @@ int main(int argc, char **argv) {
       diff = comm.max(diff);
       diff_k = comm.max(diff_k);
       const auto halo_errors = comm.sum(std::int64_t{bad_halo});
+      // Three components at once (solve_components, 3-value halo messages): bit-identical to
+      // three distributed solves with the diagonals (a_ii · (1 + k/2)) written into the matrix.
+      const auto n = static_cast<std::size_t>(pat.n_rows());
+      std::vector<double> diag3(3 * n), b3(3 * n), x3(3 * n, 0.0);
+      for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t k = 0; k < 3; ++k) {
+          diag3[3 * i + k] = dist.a->diag(static_cast<Index>(i)) * (1.0 + 0.5 * k);
+          b3[3 * i + k] = dist.b[i] * (1.0 + static_cast<double>(k));
+        }
+      CsrMatrix a3 = *dist.a;
+      const auto r3 = LinearSolver(options("symgs", "none"))
+                          .solve_components(a3, diag3, b3, x3, {true, true, true}, "U");
+      int bad_components = 0;
+      LinearSolver one(options("symgs", "none"));
+      for (std::size_t k = 0; k < 3; ++k) {
+        auto vals = a3.values();
+        std::vector<double> bk(n), xk1(n, 0.0);
+        for (std::size_t i = 0; i < n; ++i) {
+          vals[static_cast<std::size_t>(pat.diag_pos(static_cast<Index>(i)))] = diag3[3 * i + k];
+          bk[i] = b3[3 * i + k];
+        }
+        const auto r1 = one.solve(a3, bk, xk1, "U");
+        bad_components += r1.iterations != r3[k].iterations ||
+                          r1.final_residual != r3[k].final_residual || !r3[k].converged;
+        for (std::size_t i = 0; i < n; ++i)
+          bad_components += xk1[i] != x3[3 * i + k];
+      }
+      const auto component_errors = comm.sum(std::int64_t{bad_components});
       // 1e-11 normalised residual: the solutions (values O(0.1–10)) agree to ~1e-8.
       const bool ok = halo_errors == 0 && rs.converged && rd.converged && rk.converged &&
-                      rd.final_residual < 1e-11 && diff < 1e-8 && diff_k < 1e-8;
+                      rd.final_residual < 1e-11 && diff < 1e-8 && diff_k < 1e-8 &&
+                      component_errors == 0;
       if (comm.is_root()) {
         std::printf("[mpi %d ranks] convection %.1f: symgs sweeps %d (serial %d), final residual "
                     "%.2e, max |x - x_serial| = %.2e (Krylov %.2e, converged %d), halo "
-                    "errors %lld %s\n",
+                    "errors %lld, 3-component symgs sweeps %d/%d/%d, differences to separate "
+                    "solves %lld %s\n",
                     comm.size(), c, rd.iterations, rs.iterations, rd.final_residual, diff, diff_k,
-                    rk.converged ? 1 : 0, static_cast<long long>(halo_errors),
+                    rk.converged ? 1 : 0, static_cast<long long>(halo_errors), r3[0].iterations,
+                    r3[1].iterations, r3[2].iterations, static_cast<long long>(component_errors),
                     ok ? "ok" : "FAILED");
       }
       failures += ok ? 0 : 1;

@@ -1,0 +1,225 @@
+// SmoothSolver::solve_components: symmetric Gauss–Seidel on the three components of a vector
+// equation in one pass over the matrix per sweep (smooth_solver.hpp).
+#include "vtank/core/error.hpp"
+#include "vtank/linalg/gauss_seidel.hpp"
+#include "vtank/linalg/smooth_solver.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <string>
+
+namespace vtank::linalg {
+namespace {
+
+/// Row i of a three-component system: f(k, c) for the entries left of the diagonal (value index
+/// k, local column c), then g() for the diagonal, then f for the entries right of it, so that
+/// every component accumulates in the order of the scalar loops (bit-identical results).
+template <class Off, class Diag>
+inline void for_row(const Position *rp, const Index *cols, const std::int64_t d, std::ptrdiff_t i,
+                    Off &&f, Diag &&g) {
+  for (auto k = rp[i]; k < d; ++k)
+    f(k, cols[k]);
+  g();
+  for (auto k = static_cast<Position>(d + 1); k < rp[i + 1]; ++k)
+    f(k, cols[k]);
+}
+
+/// One Gauss–Seidel sweep of three interleaved components (x: 3 per row, owned then halo;
+/// inv: 1 / diagonal per component, 0 for a frozen component, which then stays unchanged).
+void sweep3(const CsrPattern &p, const double *vals, const double *diag, const double *b,
+            const double *inv, double *x, bool forward) {
+  const Position *rp = p.row_ptr().data();
+  const Index *cols = p.local_cols().data();
+  const auto n = static_cast<std::ptrdiff_t>(p.n_rows());
+  auto row = [&](std::ptrdiff_t i) {
+    const std::ptrdiff_t i3 = 3 * i;
+    double s0 = b[i3], s1 = b[i3 + 1], s2 = b[i3 + 2];
+    for_row(
+        rp, cols, p.diag_pos(static_cast<Index>(i)), i,
+        [&](Position k, Index c) {
+          const double v = vals[k];
+          const double *xc = x + 3 * static_cast<std::ptrdiff_t>(c);
+          s0 -= v * xc[0];
+          s1 -= v * xc[1];
+          s2 -= v * xc[2];
+        },
+        [&] {
+          s0 -= diag[i3] * x[i3];
+          s1 -= diag[i3 + 1] * x[i3 + 1];
+          s2 -= diag[i3 + 2] * x[i3 + 2];
+        });
+    x[i3] += s0 * inv[i3];
+    x[i3 + 1] += s1 * inv[i3 + 1];
+    x[i3 + 2] += s2 * inv[i3 + 2];
+  };
+  if (forward) {
+    for (std::ptrdiff_t i = 0; i < n; ++i)
+      row(i);
+  } else {
+    for (std::ptrdiff_t i = n - 1; i >= 0; --i)
+      row(i);
+  }
+}
+
+} // namespace
+
+std::array<SolveReport, 3>
+SmoothSolver::solve_components(const CsrMatrix &a, std::span<const double> diag,
+                               std::span<const double> b, std::span<double> x,
+                               std::array<bool, 3> active, const SolverOptions &o,
+                               std::string_view field) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto n = static_cast<std::size_t>(a.n_rows());
+  if (b.size() < 3 * n || x.size() < 3 * n || diag.size() < 3 * n)
+    throw RunError("SmoothSolver::solve_components: vector size mismatch");
+  if (pattern_ != a.shared_pattern()) {
+    pattern_ = a.shared_pattern();
+    halo_ = CsrHalo(*pattern_);
+  }
+  const CsrPattern &p = *pattern_;
+  std::array<SolveReport, 3> rep;
+  for (std::size_t k = 0; k < 3; ++k) {
+    rep[k].field = std::string(field) + "xyz"[k];
+    rep[k].method = "symgs";
+    rep[k].matrix_updated = active[k];
+    rep[k].converged = !active[k];
+    rep[k].reason = active[k] ? "" : "component not solved";
+  }
+  x3_.resize(3 * (n + static_cast<std::size_t>(p.n_halo())));
+  std::copy(x.begin(), x.begin() + static_cast<std::ptrdiff_t>(3 * n), x3_.begin());
+  halo_.exchange(x3_, 3);
+  const Position *rp = p.row_ptr().data();
+  const Index *cols = p.local_cols().data();
+  const double *vals = a.values().data();
+  // As SmoothSolver::solve per component: x̄, then Σ|Ax − Ax̄|, Σ|b − Ax̄|, Σ|b − Ax|.
+  double xsum[3] = {0.0, 0.0, 0.0};
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t k = 0; k < 3; ++k)
+      xsum[k] += x3_[3 * i + k];
+  detail::sum_over_ranks(p, xsum, 3, "SmoothSolver");
+  double xbar[3];
+  for (std::size_t k = 0; k < 3; ++k)
+    xbar[k] = xsum[k] / static_cast<double>(p.n_global_rows());
+  inv3_.resize(3 * n);
+  double flags[12] = {}; // per component: Σ|Ax − Ax̄|, Σ|b − Ax̄|, Σ|b − Ax|, zero diagonals
+  for (std::size_t i = 0; i < n; ++i) {
+    double ax[3] = {0.0, 0.0, 0.0}, rowsum[3] = {0.0, 0.0, 0.0};
+    const auto ii = static_cast<std::ptrdiff_t>(i);
+    for_row(
+        rp, cols, p.diag_pos(static_cast<Index>(i)), ii,
+        [&](Position k, Index c) {
+          const double v = vals[k];
+          for (std::size_t m = 0; m < 3; ++m) {
+            ax[m] += v * x3_[3 * static_cast<std::size_t>(c) + m];
+            rowsum[m] += v;
+          }
+        },
+        [&] {
+          for (std::size_t m = 0; m < 3; ++m) {
+            ax[m] += diag[3 * i + m] * x3_[3 * i + m];
+            rowsum[m] += diag[3 * i + m];
+          }
+        });
+    for (std::size_t k = 0; k < 3; ++k) {
+      const double d = diag[3 * i + k];
+      flags[4 * k + 3] += d == 0.0 ? 1.0 : 0.0;
+      inv3_[3 * i + k] = d != 0.0 && active[k] ? 1.0 / d : 0.0;
+      flags[4 * k] += std::abs(ax[k] - xbar[k] * rowsum[k]);
+      flags[4 * k + 1] += std::abs(b[3 * i + k] - xbar[k] * rowsum[k]);
+      flags[4 * k + 2] += std::abs(b[3 * i + k] - ax[k]);
+    }
+  }
+  detail::sum_over_ranks(p, flags, 12, "SmoothSolver");
+  double norm_factor[3];
+  std::array<bool, 3> running{};
+  for (std::size_t k = 0; k < 3; ++k) {
+    if (!active[k])
+      continue;
+    if (flags[4 * k + 3] > 0.0)
+      throw RunError("symgs solve for '" + rep[k].field + "': zero diagonal entry");
+    norm_factor[k] = flags[4 * k] + flags[4 * k + 1] + 1e-20;
+    rep[k].initial_residual = flags[4 * k + 2] / norm_factor[k];
+    rep[k].final_residual = rep[k].initial_residual;
+    if (!std::isfinite(rep[k].initial_residual))
+      throw RunError("linear solve for '" + rep[k].field + "': matrix or source is not finite");
+  }
+  auto done = [&](std::size_t k, double r, int it) {
+    return it >= o.min_iter && (r < o.tolerance || r < o.rel_tol * rep[k].initial_residual);
+  };
+  // A component that has converged is frozen (inverse diagonal 0): it keeps the sweeps and the
+  // result it would have had alone.
+  auto freeze = [&](std::size_t k) {
+    running[k] = false;
+    for (std::size_t i = 0; i < n; ++i)
+      inv3_[3 * i + k] = 0.0;
+  };
+  for (std::size_t k = 0; k < 3; ++k) {
+    running[k] = active[k];
+    if (active[k] && done(k, rep[k].initial_residual, 0)) {
+      rep[k].converged = true;
+      rep[k].reason = "initial residual below tolerance";
+      freeze(k);
+    }
+  }
+  const auto t1 = std::chrono::steady_clock::now();
+  const double setup = std::chrono::duration<double>(t1 - t0).count();
+  const int per_check = std::max(1, o.n_sweeps);
+  int it = 0;
+  auto any = [&] { return running[0] || running[1] || running[2]; };
+  while (any() && it < o.max_iter) {
+    const int sweeps = std::min(per_check, o.max_iter - it);
+    for (int s = 0; s < sweeps; ++s) {
+      sweep3(p, vals, diag.data(), b.data(), inv3_.data(), x3_.data(), true);
+      halo_.exchange(x3_, 3);
+      sweep3(p, vals, diag.data(), b.data(), inv3_.data(), x3_.data(), false);
+      halo_.exchange(x3_, 3);
+    }
+    it += sweeps;
+    double r[3] = {0.0, 0.0, 0.0};
+    for (std::size_t i = 0; i < n; ++i) {
+      double s[3] = {b[3 * i], b[3 * i + 1], b[3 * i + 2]};
+      for_row(
+          rp, cols, p.diag_pos(static_cast<Index>(i)), static_cast<std::ptrdiff_t>(i),
+          [&](Position k, Index c) {
+            const double v = vals[k];
+            for (std::size_t m = 0; m < 3; ++m)
+              s[m] -= v * x3_[3 * static_cast<std::size_t>(c) + m];
+          },
+          [&] {
+            for (std::size_t m = 0; m < 3; ++m)
+              s[m] -= diag[3 * i + m] * x3_[3 * i + m];
+          });
+      for (std::size_t m = 0; m < 3; ++m)
+        r[m] += std::abs(s[m]);
+    }
+    detail::sum_over_ranks(p, r, 3, "SmoothSolver");
+    for (std::size_t k = 0; k < 3; ++k) {
+      if (!running[k])
+        continue;
+      rep[k].iterations = it;
+      rep[k].final_residual = r[k] / norm_factor[k];
+      if (!std::isfinite(rep[k].final_residual))
+        throw RunError("linear solve for '" + rep[k].field + "' diverged (NaN/Inf), symgs");
+      if (done(k, rep[k].final_residual, it))
+        freeze(k);
+    }
+  }
+  const double solve = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+  for (std::size_t k = 0; k < 3; ++k) {
+    if (!active[k])
+      continue;
+    if (rep[k].reason.empty()) {
+      rep[k].converged = rep[k].final_residual < o.tolerance ||
+                         rep[k].final_residual < o.rel_tol * rep[k].initial_residual;
+      rep[k].reason = rep[k].converged ? "converged" : "sweep cap reached";
+    }
+    rep[k].setup_seconds = setup;
+    rep[k].solve_seconds = solve;
+    for (std::size_t i = 0; i < n; ++i)
+      x[3 * i + k] = x3_[3 * i + k];
+  }
+  return rep;
+}
+
+} // namespace vtank::linalg
