@@ -62,6 +62,7 @@ private:
     std::vector<Index> agg, member_ptr, members;
     std::vector<double> inv_diag, x, b, r;
     std::vector<double> e, b_saved; ///< W-cycle: first correction and right side of a level
+    std::vector<Index> halo_rows;   ///< owned rows with halo columns (distributed levels)
   };
   struct Coarsest {
     int n = 0;                       ///< global rows of the coarsest level

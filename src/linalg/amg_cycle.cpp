@@ -23,24 +23,51 @@ void mpi_check(int rc, const char *what) {
     throw RunError(std::string("AmgHierarchy: ") + what + " failed");
 }
 
-/// Residual b − A x after one forward sweep from x = 0 with zero halo values: the sweep solved
-/// (D + L) x = b exactly, so b − A x = −U x, with U the entries right of the diagonal, halo
-/// columns included (local halo indices exceed every owned row): half a product with A.
-void upper_residual(const CsrMatrix &a, std::span<const double> x, std::span<double> r) {
+/// One forward Gauss–Seidel sweep from x = 0 (halo values 0) fused with the residual of its
+/// result. The sweep solves (D + L) x = b exactly, so b − A x = −U x; for a symmetric A the
+/// entries of U are those of L transposed, so row i scatters −a_ik x_i to r_k for its owned
+/// columns k < i once x_i is known: the residual costs no second pass over the matrix. The halo
+/// columns' part (−Σ a_ih x_h, halo values exchanged after the sweep) is added by
+/// add_halo_residual(). Owned columns sort as their rows; entries before the diagonal are the
+/// owned columns k < i and possibly halo columns, whose x is still 0.
+template <bool Halo>
+void forward_sweep_residual(const CsrMatrix &a, std::span<const double> b,
+                            std::span<const double> inv, std::span<double> x, std::span<double> r) {
   const auto &p = a.pattern();
   const Position *rp = p.row_ptr().data();
   const Index *cols = p.local_cols().data();
   const double *vals = a.values().data();
+  double *xd = x.data(), *rd = r.data();
   const auto n = static_cast<std::ptrdiff_t>(p.n_rows());
-  const bool halo = p.n_halo() > 0; // halo columns may sort before the diagonal (global order)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
-    double s = 0.0;
     const auto d = static_cast<Position>(p.diag_pos(static_cast<Index>(i)));
-    for (auto k = halo ? rp[i] : d + 1; k < rp[i + 1]; ++k) {
-      if (cols[k] > i)
-        s -= vals[k] * x[static_cast<std::size_t>(cols[k])];
+    double s = b[static_cast<std::size_t>(i)];
+    for (auto k = rp[i]; k < d; ++k)
+      s -= vals[k] * xd[cols[k]];
+    const double xi = s * inv[static_cast<std::size_t>(i)];
+    xd[i] = xi;
+    rd[i] = 0.0;
+    for (auto k = rp[i]; k < d; ++k) {
+      if (!Halo || cols[k] < n)
+        rd[cols[k]] -= vals[k] * xi;
     }
-    r[static_cast<std::size_t>(i)] = s;
+  }
+}
+
+/// r_i −= Σ_h a_ih x_h over the halo columns of the rows that have any (current halo values).
+void add_halo_residual(const CsrMatrix &a, std::span<const Index> halo_rows,
+                       std::span<const double> x, std::span<double> r) {
+  const auto &p = a.pattern();
+  const Position *rp = p.row_ptr().data();
+  const Index *cols = p.local_cols().data();
+  const double *vals = a.values().data();
+  const Index n = p.n_rows();
+  for (const Index i : halo_rows) {
+    double s = 0.0;
+    for (auto k = rp[i]; k < rp[i + 1]; ++k)
+      if (cols[k] >= n)
+        s -= vals[k] * x[static_cast<std::size_t>(cols[k])];
+    r[static_cast<std::size_t>(i)] += s;
   }
 }
 
@@ -176,9 +203,13 @@ void AmgHierarchy::cycle(std::size_t l) {
   }
   const auto n = static_cast<std::size_t>(f.pattern->n_rows());
   std::fill(f.x.begin(), f.x.end(), 0.0);
-  detail::gauss_seidel_sweep(*f.a, f.b, f.inv_diag, f.x, true);
-  f.halo.exchange(f.x);
-  upper_residual(*f.a, f.x, f.r);
+  if (f.halo.empty()) {
+    forward_sweep_residual<false>(*f.a, f.b, f.inv_diag, f.x, f.r);
+  } else {
+    forward_sweep_residual<true>(*f.a, f.b, f.inv_diag, f.x, f.r);
+    f.halo.exchange(f.x);
+    add_halo_residual(*f.a, f.halo_rows, f.x, f.r);
+  }
   // Residual restricted by summing over each aggregate (P^T r).
   Level &c = levels_[l + 1];
   for (std::size_t ci = 0; ci < c.b.size(); ++ci) {

@@ -171,6 +171,15 @@ void AmgHierarchy::set_smoother(Level &level) {
     level.inv_diag[i] = d > 0.0 ? 1.0 / d : 0.0;
   }
   if (level.b.size() != n) {
+    const auto &p = *level.pattern;
+    level.halo_rows.clear();
+    for (Index i = 0; i < p.n_rows(); ++i)
+      for (auto k = p.row_ptr()[static_cast<std::size_t>(i)];
+           k < p.row_ptr()[static_cast<std::size_t>(i) + 1]; ++k)
+        if (p.local_cols()[static_cast<std::size_t>(k)] >= p.n_rows()) {
+          level.halo_rows.push_back(i);
+          break;
+        }
     level.x.assign(n + static_cast<std::size_t>(level.pattern->n_halo()), 0.0);
     for (auto *v : {&level.b, &level.r, &level.e, &level.b_saved})
       v->assign(n, 0.0);
