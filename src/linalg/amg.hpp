@@ -61,8 +61,9 @@ private:
     /// level, owned then halo; and the owned cells of each aggregate (CSR-like).
     std::vector<Index> agg, member_ptr, members;
     std::vector<double> inv_diag, x, b, r;
-    std::vector<double> e, b_saved; ///< W-cycle: first correction and right side of a level
-    std::vector<Index> halo_rows;   ///< owned rows with halo columns (distributed levels)
+    /// W-cycle: first correction of a level; halo values before the last sweep (see cycle()).
+    std::vector<double> e, halo_old;
+    std::vector<Index> halo_rows; ///< owned rows with halo columns (distributed levels)
   };
   struct Coarsest {
     int n = 0;                       ///< global rows of the coarsest level
@@ -78,7 +79,9 @@ private:
   static void set_smoother(Level &level);
   void factor_coarsest();
   void solve_coarsest(Level &level);
-  void cycle(std::size_t l);
+  /// One cycle from level l; with `residual`, f.r holds b − A x of the result on return (the
+  /// W-cycle's second visit needs it), computed within the last sweep.
+  void cycle(std::size_t l, bool residual = false);
 
   std::vector<Level> levels_;
   Coarsest coarsest_;

@@ -71,6 +71,36 @@ void add_halo_residual(const CsrMatrix &a, std::span<const Index> halo_rows,
   }
 }
 
+/// One backward Gauss–Seidel sweep fused with the residual of its result: with δ the change of
+/// x by the sweep, b − A x = −L δ − Σ_h a_ih δ_h (each row was solved exactly against the
+/// already-updated rows above it), so for a symmetric A row i scatters −a_ik δ_i to r_k for its
+/// owned columns k > i once δ_i is known. The halo part is added by add_halo_residual() on the
+/// halo changes δ_h (halo values replaced by the changes after the exchange).
+template <bool Halo>
+void backward_sweep_residual(const CsrMatrix &a, std::span<const double> b,
+                             std::span<const double> inv, std::span<double> x,
+                             std::span<double> r) {
+  const auto &p = a.pattern();
+  const Position *rp = p.row_ptr().data();
+  const Index *cols = p.local_cols().data();
+  const double *vals = a.values().data();
+  double *xd = x.data(), *rd = r.data();
+  const auto n = static_cast<std::ptrdiff_t>(p.n_rows());
+  for (std::ptrdiff_t i = n - 1; i >= 0; --i) {
+    double s = b[static_cast<std::size_t>(i)];
+    for (auto k = rp[i]; k < rp[i + 1]; ++k)
+      s -= vals[k] * xd[cols[k]];
+    const double delta = s * inv[static_cast<std::size_t>(i)];
+    xd[i] += delta;
+    rd[i] = 0.0;
+    const auto d = static_cast<Position>(p.diag_pos(static_cast<Index>(i)));
+    for (auto k = d + 1; k < rp[i + 1]; ++k) {
+      if (!Halo || cols[k] < n)
+        rd[cols[k]] -= vals[k] * delta;
+    }
+  }
+}
+
 } // namespace
 
 void AmgHierarchy::factor_coarsest() {
@@ -195,7 +225,7 @@ void AmgHierarchy::solve_coarsest(Level &c) {
     c.x[i] = y[r0 + i];
 }
 
-void AmgHierarchy::cycle(std::size_t l) {
+void AmgHierarchy::cycle(std::size_t l, bool residual) {
   Level &f = levels_[l];
   if (l + 1 == levels_.size()) {
     solve_coarsest(f);
@@ -218,30 +248,55 @@ void AmgHierarchy::cycle(std::size_t l) {
       s += f.r[static_cast<std::size_t>(f.members[static_cast<std::size_t>(m)])];
     c.b[ci] = s;
   }
-  cycle(l + 1);
   // W-cycle below level 0 on 2-D-like and from level 0 on 3-D-like matrices, whose aggregates
   // of ~10 make the second coarse visit cheap: measured best of V / W-from-1 / W-from-0 (pitzDaily
   // 3-D 97 800 cells: 11.4 / 9.1 / 6.4 CG iterations, 0.050 / 0.043 / 0.037 s per p solve;
   // cavity 200²: 7.5 / 6.0 / 5.3 iterations, 0.0118 / 0.0109 / 0.0123 s). The second visit
   // applies the same symmetric operator again, so the cycle stays symmetric.
   const std::size_t w_from = passes_ >= 3 ? 0 : 1;
-  if (l >= w_from && l + 2 < levels_.size()) {
-    // W-cycle: a second coarse cycle on the remaining coarse residual, e += M_c (b_c − A_c e).
+  const bool w = l >= w_from && l + 2 < levels_.size();
+  cycle(l + 1, w);
+  if (w) {
+    // W-cycle: a second coarse cycle on the remaining coarse residual (left in c.r by the
+    // first cycle's last sweep), e += M_c (b_c − A_c e).
+    std::swap(c.x, c.e);
+    std::swap(c.b, c.r);
+    cycle(l + 1, false);
     const std::size_t nc = c.b.size();
-    std::copy(c.x.begin(), c.x.begin() + static_cast<std::ptrdiff_t>(nc), c.e.begin());
-    std::copy(c.b.begin(), c.b.end(), c.b_saved.begin());
-    c.halo.exchange(c.x);
-    c.a->multiply(c.x, c.r);
-    for (std::size_t i = 0; i < nc; ++i)
-      c.b[i] = c.b_saved[i] - c.r[i];
-    cycle(l + 1);
     for (std::size_t i = 0; i < nc; ++i)
       c.x[i] += c.e[i];
   }
   for (std::size_t i = 0; i < n; ++i)
     f.x[i] += correction_scale * c.x[static_cast<std::size_t>(f.agg[i])];
   f.halo.exchange(f.x);
-  detail::gauss_seidel_sweep(*f.a, f.b, f.inv_diag, f.x, false);
+  if (!residual) {
+    detail::gauss_seidel_sweep(*f.a, f.b, f.inv_diag, f.x, false);
+  } else if (f.halo.empty()) {
+    backward_sweep_residual<false>(*f.a, f.b, f.inv_diag, f.x, f.r);
+  } else {
+    // Halo changes of the sweep: old values kept, new ones exchanged, their difference used.
+    const auto nh = f.x.size() - n;
+    f.halo_old.assign(f.x.begin() + static_cast<std::ptrdiff_t>(n), f.x.end());
+    backward_sweep_residual<true>(*f.a, f.b, f.inv_diag, f.x, f.r);
+    f.halo.exchange(f.x);
+    for (std::size_t h = 0; h < nh; ++h)
+      f.halo_old[h] = f.x[n + h] - f.halo_old[h];
+    // add_halo_residual reads the halo entries of a full-length vector: the changes in e's
+    // place would need a copy; rows with halo columns are few, so apply them directly.
+    const auto &p = f.a->pattern();
+    const auto rp = p.row_ptr();
+    const auto cols = p.local_cols();
+    const auto vals = f.a->values();
+    for (const Index i : f.halo_rows) {
+      double s = 0.0;
+      for (auto k = rp[static_cast<std::size_t>(i)]; k < rp[static_cast<std::size_t>(i) + 1]; ++k) {
+        const auto col = static_cast<std::size_t>(cols[static_cast<std::size_t>(k)]);
+        if (col >= n)
+          s -= vals[static_cast<std::size_t>(k)] * f.halo_old[col - n];
+      }
+      f.r[static_cast<std::size_t>(i)] += s;
+    }
+  }
 }
 
 void AmgHierarchy::apply(std::span<const double> r, std::span<double> z) {

@@ -181,8 +181,9 @@ void AmgHierarchy::set_smoother(Level &level) {
           break;
         }
     level.x.assign(n + static_cast<std::size_t>(level.pattern->n_halo()), 0.0);
-    for (auto *v : {&level.b, &level.r, &level.e, &level.b_saved})
+    for (auto *v : {&level.b, &level.r})
       v->assign(n, 0.0);
+    level.e.assign(level.x.size(), 0.0); // swapped with x by the W-cycle
   }
 }
 
