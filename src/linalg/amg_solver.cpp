@@ -113,13 +113,17 @@ SolveReport AmgSolver::solve(const CsrMatrix &a, std::span<const double> b, std:
     sums[0] += x_[i];
   detail::sum_over_ranks(p, sums, 1, "AmgSolver");
   const double xbar = sums[0] / static_cast<double>(p.n_global_rows());
-  a.multiply(x_, q_);
+  // A x and the row sums in one pass over the matrix.
+  const auto cols = p.local_cols();
   for (std::size_t i = 0; i < n; ++i) {
-    double rowsum = 0.0;
-    for (auto k = rp[i]; k < rp[i + 1]; ++k)
-      rowsum += vals[static_cast<std::size_t>(k)];
-    r_[i] = b[i] - q_[i];
-    sums[1] += std::abs(q_[i] - xbar * rowsum);
+    double ax = 0.0, rowsum = 0.0;
+    for (auto k = rp[i]; k < rp[i + 1]; ++k) {
+      const double v = vals[static_cast<std::size_t>(k)];
+      ax += v * x_[static_cast<std::size_t>(cols[static_cast<std::size_t>(k)])];
+      rowsum += v;
+    }
+    r_[i] = b[i] - ax;
+    sums[1] += std::abs(ax - xbar * rowsum);
     sums[2] += std::abs(b[i] - xbar * rowsum);
     sums[3] += std::abs(r_[i]);
   }
@@ -159,10 +163,16 @@ SolveReport AmgSolver::solve(const CsrMatrix &a, std::span<const double> b, std:
       for (std::size_t i = 0; i < n; ++i)
         p_[i] = z_[i] + beta * p_[i];
       halo_.exchange(p_);
-      a.multiply(p_, q_);
+      // q = A p and p·q in one pass.
       double pq = 0.0;
-      for (std::size_t i = 0; i < n; ++i)
-        pq += p_[i] * q_[i];
+      for (std::size_t i = 0; i < n; ++i) {
+        double s = 0.0;
+        for (auto k = rp[i]; k < rp[i + 1]; ++k)
+          s += vals[static_cast<std::size_t>(k)] *
+               p_[static_cast<std::size_t>(cols[static_cast<std::size_t>(k)])];
+        q_[i] = s;
+        pq += p_[i] * s;
+      }
       detail::sum_over_ranks(p, &pq, 1, "AmgSolver");
       if (!(pq > 0.0) || !(rz > 0.0)) {
         rep.reason = "breakdown (p·Ap or r·z not positive)";
