@@ -40,6 +40,9 @@ public:
   void refresh(const CsrMatrix &a);
   /// z = M⁻¹ r by one cycle (owned entries; z need not be initialised).
   void apply(std::span<const double> r, std::span<double> z);
+  /// M⁻¹ r by one cycle, returned as the fine level's own vector (owned entries), valid until
+  /// the next cycle or build (no copy, no work vector in the caller).
+  std::span<const double> apply(std::span<const double> r);
 
   [[nodiscard]] bool empty() const { return levels_.empty(); }
   [[nodiscard]] int n_levels() const { return static_cast<int>(levels_.size()); }
@@ -76,7 +79,7 @@ private:
   /// aggregate members; values by galerkin().
   static Level make_coarse(Level &fine, std::vector<Index> agg_owned, Index n_coarse);
   static void galerkin(const Level &fine, CsrMatrix &coarse);
-  static void set_smoother(Level &level);
+  static void set_smoother(Level &level, bool coarse);
   void factor_coarsest();
   void solve_coarsest(Level &level);
   /// One cycle from level l; with `residual`, f.r holds b − A x of the result on return (the

@@ -15,52 +15,50 @@ struct Graph {
   std::vector<Position> ptr;
   std::vector<Index> col;
   std::vector<double> w;
+  /// f(j, w_ij) for each coupling of row i.
+  template <class F> void row(Index i, F &&f) const {
+    const auto iu = static_cast<std::size_t>(i);
+    for (auto k = ptr[iu]; k < ptr[iu + 1]; ++k)
+      f(col[static_cast<std::size_t>(k)], w[static_cast<std::size_t>(k)]);
+  }
 };
 
-Graph graph_of(const CsrMatrix &a) {
-  const auto &p = a.pattern();
-  const auto rp = p.row_ptr();
-  const auto cols = p.local_cols();
-  const auto vals = a.values();
-  Graph g;
-  g.n = p.n_rows();
-  g.ptr.assign(static_cast<std::size_t>(g.n) + 1, 0);
-  g.col.reserve(static_cast<std::size_t>(p.nnz()));
-  g.w.reserve(static_cast<std::size_t>(p.nnz()));
-  for (Index i = 0; i < g.n; ++i) {
-    const auto iu = static_cast<std::size_t>(i);
-    for (auto k = rp[iu]; k < rp[iu + 1]; ++k) {
-      const auto ku = static_cast<std::size_t>(k);
-      const Index j = cols[ku];
-      if (j != i && j < g.n) {
-        g.col.push_back(j);
-        g.w.push_back(vals[ku]);
-      }
+/// The first pass reads the matrix itself (diagonal and halo columns skipped on the fly), so
+/// the fine level is never copied into a Graph (its copy was the peak of the whole set-up).
+struct MatrixRows {
+  Index n = 0;
+  const Position *rp = nullptr;
+  const Index *cols = nullptr;
+  const double *vals = nullptr;
+  explicit MatrixRows(const CsrMatrix &a)
+      : n(a.n_rows()), rp(a.pattern().row_ptr().data()), cols(a.pattern().local_cols().data()),
+        vals(a.values().data()) {}
+  template <class F> void row(Index i, F &&f) const {
+    for (auto k = rp[i]; k < rp[i + 1]; ++k) {
+      const Index j = cols[k];
+      if (j != i && j < n)
+        f(j, vals[k]);
     }
-    g.ptr[iu + 1] = static_cast<Position>(g.col.size());
   }
-  return g;
-}
+};
 
 /// One matching pass (Notay 2010, Alg. 4.1, with OpenFOAM-pairGAMG-like joining): each
 /// unmatched row in natural order pairs with its strongest unmatched neighbour if that coupling
 /// is strong (−w_ij >= 0.25 max_k −w_ik); otherwise it joins the group of its strongest
 /// neighbour if that group has fewer than 3 rows; otherwise it stays alone.
-std::vector<Index> match(const Graph &g, Index &n_groups) {
+template <class Rows> std::vector<Index> match(const Rows &g, Index n, Index &n_groups) {
   constexpr double theta = 0.25;
-  std::vector<Index> id(static_cast<std::size_t>(g.n), -1);
+  std::vector<Index> id(static_cast<std::size_t>(n), -1);
   std::vector<unsigned char> size;
-  size.reserve(static_cast<std::size_t>(g.n) / 2 + 1);
-  for (Index i = 0; i < g.n; ++i) {
+  size.reserve(static_cast<std::size_t>(n) / 2 + 1);
+  for (Index i = 0; i < n; ++i) {
     const auto iu = static_cast<std::size_t>(i);
     if (id[iu] >= 0)
       continue;
     double strongest = 0.0, free_w = 0.0;
     Index strongest_j = -1, free_j = -1;
-    for (auto k = g.ptr[iu]; k < g.ptr[iu + 1]; ++k) {
-      const auto ku = static_cast<std::size_t>(k);
-      const double w = -g.w[ku];
-      const Index j = g.col[ku];
+    g.row(i, [&](Index j, double wij) {
+      const double w = -wij;
       if (w > strongest) {
         strongest = w;
         strongest_j = j;
@@ -69,7 +67,7 @@ std::vector<Index> match(const Graph &g, Index &n_groups) {
         free_w = w;
         free_j = j;
       }
-    }
+    });
     if (free_j >= 0 && free_w >= theta * strongest) {
       id[iu] = id[static_cast<std::size_t>(free_j)] = static_cast<Index>(size.size());
       size.push_back(2);
@@ -87,42 +85,61 @@ std::vector<Index> match(const Graph &g, Index &n_groups) {
   return id;
 }
 
-/// The graph of the pairs: couplings summed, couplings inside a pair dropped.
-Graph coarsen(const Graph &g, const std::vector<Index> &id, Index n_coarse) {
+/// The graph of the pairs: couplings summed, couplings inside a pair dropped. The entries are
+/// counted first, so the graph is allocated once at its exact size.
+template <class Rows>
+Graph coarsen(const Rows &g, Index n, const std::vector<Index> &id, Index n_coarse) {
   std::vector<Position> mptr(static_cast<std::size_t>(n_coarse) + 1, 0);
-  for (Index i = 0; i < g.n; ++i)
+  for (Index i = 0; i < n; ++i)
     ++mptr[static_cast<std::size_t>(id[static_cast<std::size_t>(i)]) + 1];
   for (std::size_t c = 0; c < static_cast<std::size_t>(n_coarse); ++c)
     mptr[c + 1] += mptr[c];
-  std::vector<Index> members(static_cast<std::size_t>(g.n));
-  std::vector<Position> fill(mptr.begin(), mptr.end() - 1);
-  for (Index i = 0; i < g.n; ++i)
-    members[static_cast<std::size_t>(
-        fill[static_cast<std::size_t>(id[static_cast<std::size_t>(i)])]++)] = i;
+  std::vector<Index> members(static_cast<std::size_t>(n));
+  {
+    std::vector<Position> fill(mptr.begin(), mptr.end() - 1);
+    for (Index i = 0; i < n; ++i)
+      members[static_cast<std::size_t>(
+          fill[static_cast<std::size_t>(id[static_cast<std::size_t>(i)])]++)] = i;
+  }
   Graph c;
   c.n = n_coarse;
   c.ptr.assign(static_cast<std::size_t>(n_coarse) + 1, 0);
   std::vector<Position> slot(static_cast<std::size_t>(n_coarse), -1);
+  // Count: slot holds the last coarse row that saw each coarse column.
   for (Index ci = 0; ci < n_coarse; ++ci) {
     const auto cu = static_cast<std::size_t>(ci);
-    const auto row0 = static_cast<Position>(c.col.size());
-    for (auto m = mptr[cu]; m < mptr[cu + 1]; ++m) {
-      const auto iu = static_cast<std::size_t>(members[static_cast<std::size_t>(m)]);
-      for (auto k = g.ptr[iu]; k < g.ptr[iu + 1]; ++k) {
-        const auto ku = static_cast<std::size_t>(k);
-        const Index cj = id[static_cast<std::size_t>(g.col[ku])];
+    Position count = 0;
+    for (auto m = mptr[cu]; m < mptr[cu + 1]; ++m)
+      g.row(members[static_cast<std::size_t>(m)], [&](Index j, double) {
+        const Index cj = id[static_cast<std::size_t>(j)];
+        auto &s = slot[static_cast<std::size_t>(cj)];
+        if (cj != ci && s != ci) {
+          s = ci;
+          ++count;
+        }
+      });
+    c.ptr[cu + 1] = c.ptr[cu] + count;
+  }
+  c.col.resize(static_cast<std::size_t>(c.ptr.back()));
+  c.w.assign(c.col.size(), 0.0);
+  std::fill(slot.begin(), slot.end(), -1);
+  // Fill: slot holds the position of each coarse column in the current row (>= its start).
+  for (Index ci = 0; ci < n_coarse; ++ci) {
+    const auto cu = static_cast<std::size_t>(ci);
+    const Position row0 = c.ptr[cu];
+    Position next = row0;
+    for (auto m = mptr[cu]; m < mptr[cu + 1]; ++m)
+      g.row(members[static_cast<std::size_t>(m)], [&](Index j, double w) {
+        const Index cj = id[static_cast<std::size_t>(j)];
         if (cj == ci)
-          continue;
+          return;
         auto &s = slot[static_cast<std::size_t>(cj)];
         if (s < row0) {
-          s = static_cast<Position>(c.col.size());
-          c.col.push_back(cj);
-          c.w.push_back(0.0);
+          s = next++;
+          c.col[static_cast<std::size_t>(s)] = cj;
         }
-        c.w[static_cast<std::size_t>(s)] += g.w[ku];
-      }
-    }
-    c.ptr[cu + 1] = static_cast<Position>(c.col.size());
+        c.w[static_cast<std::size_t>(s)] += w;
+      });
   }
   return c;
 }
@@ -130,19 +147,19 @@ Graph coarsen(const Graph &g, const std::vector<Index> &id, Index n_coarse) {
 } // namespace
 
 std::vector<Index> pairwise_aggregates(const CsrMatrix &a, int n_passes, Index &n_aggregates) {
-  Graph g = graph_of(a);
-  std::vector<Index> agg(static_cast<std::size_t>(g.n));
-  for (Index i = 0; i < g.n; ++i)
-    agg[static_cast<std::size_t>(i)] = i;
-  n_aggregates = g.n;
-  for (int pass = 0; pass < n_passes; ++pass) {
+  const MatrixRows rows(a);
+  std::vector<Index> agg = match(rows, rows.n, n_aggregates);
+  if (n_passes < 2)
+    return agg;
+  Graph g = coarsen(rows, rows.n, agg, n_aggregates);
+  for (int pass = 1; pass < n_passes; ++pass) {
     Index n_pairs = 0;
-    const auto id = match(g, n_pairs);
+    const auto id = match(g, g.n, n_pairs);
     for (auto &c : agg)
       c = id[static_cast<std::size_t>(c)];
     n_aggregates = n_pairs;
     if (pass + 1 < n_passes)
-      g = coarsen(g, id, n_pairs);
+      g = coarsen(g, g.n, id, n_pairs);
   }
   return agg;
 }

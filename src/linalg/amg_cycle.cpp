@@ -299,14 +299,19 @@ void AmgHierarchy::cycle(std::size_t l, bool residual) {
   }
 }
 
-void AmgHierarchy::apply(std::span<const double> r, std::span<double> z) {
+std::span<const double> AmgHierarchy::apply(std::span<const double> r) {
   if (levels_.empty())
     throw RunError("AmgHierarchy::apply before build");
   Level &f = levels_.front();
   const auto n = f.b.size();
   std::copy(r.begin(), r.begin() + static_cast<std::ptrdiff_t>(n), f.b.begin());
   cycle(0);
-  std::copy(f.x.begin(), f.x.begin() + static_cast<std::ptrdiff_t>(n), z.begin());
+  return {f.x.data(), n};
+}
+
+void AmgHierarchy::apply(std::span<const double> r, std::span<double> z) {
+  const auto x = apply(r);
+  std::copy(x.begin(), x.end(), z.begin());
 }
 
 } // namespace vtank::linalg

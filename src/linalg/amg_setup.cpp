@@ -161,7 +161,7 @@ void AmgHierarchy::galerkin(const Level &fine, CsrMatrix &coarse) {
   }
 }
 
-void AmgHierarchy::set_smoother(Level &level) {
+void AmgHierarchy::set_smoother(Level &level, bool coarse) {
   const auto n = static_cast<std::size_t>(level.pattern->n_rows());
   level.inv_diag.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
@@ -183,7 +183,8 @@ void AmgHierarchy::set_smoother(Level &level) {
     level.x.assign(n + static_cast<std::size_t>(level.pattern->n_halo()), 0.0);
     for (auto *v : {&level.b, &level.r})
       v->assign(n, 0.0);
-    level.e.assign(level.x.size(), 0.0); // swapped with x by the W-cycle
+    if (coarse) // the W-cycle's first correction, swapped with x (the fine level needs none)
+      level.e.assign(level.x.size(), 0.0);
   }
 }
 
@@ -201,7 +202,7 @@ void AmgHierarchy::build(const CsrMatrix &a) {
   fine.pattern = a.shared_pattern();
   fine.a = &a;
   fine.halo = CsrHalo(p);
-  set_smoother(fine);
+  set_smoother(fine, false);
   levels_.push_back(std::move(fine));
   while (static_cast<int>(levels_.size()) < max_levels) {
     Level &f = levels_.back();
@@ -214,7 +215,7 @@ void AmgHierarchy::build(const CsrMatrix &a) {
       break;
     Level c = make_coarse(f, std::move(agg), n_c);
     galerkin(levels_.back(), *c.own);
-    set_smoother(c);
+    set_smoother(c, true);
     levels_.push_back(std::move(c));
   }
   factor_coarsest();
@@ -226,10 +227,10 @@ void AmgHierarchy::refresh(const CsrMatrix &a) {
     return;
   }
   levels_.front().a = &a;
-  set_smoother(levels_.front());
+  set_smoother(levels_.front(), false);
   for (std::size_t l = 1; l < levels_.size(); ++l) {
     galerkin(levels_[l - 1], *levels_[l].own);
-    set_smoother(levels_[l]);
+    set_smoother(levels_[l], true);
   }
   factor_coarsest();
 }

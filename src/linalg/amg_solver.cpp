@@ -56,7 +56,6 @@ void AmgSolver::prepare(const CsrMatrix &a, const SolverOptions &o, SolveReport 
     x_.assign(n + nh, 0.0);
     p_.assign(n + nh, 0.0);
     r_.assign(n, 0.0);
-    z_.assign(n, 0.0);
     q_.assign(n, 0.0);
   }
   const bool same_object = last_matrix_ == &a; // the hierarchy's fine level points to it
@@ -147,21 +146,21 @@ SolveReport AmgSolver::solve(const CsrMatrix &a, std::span<const double> b, std:
   double rz_old = 0.0;
   rep.reason = "iteration cap reached";
   while (it < o.max_iter) {
-    amg_.apply(r_, z_);
+    const auto z = amg_.apply(r_); // M⁻¹ r, held by the hierarchy until the next cycle
     if (!pcg) {
       for (std::size_t i = 0; i < n; ++i)
-        x_[i] += z_[i];
+        x_[i] += z[i];
       halo_.exchange(x_);
       ++it;
       rep.final_residual = residual(a, b) / norm_factor;
     } else {
       double rz = 0.0;
       for (std::size_t i = 0; i < n; ++i)
-        rz += r_[i] * z_[i];
+        rz += r_[i] * z[i];
       detail::sum_over_ranks(p, &rz, 1, "AmgSolver");
       const double beta = it == 0 ? 0.0 : rz / rz_old;
       for (std::size_t i = 0; i < n; ++i)
-        p_[i] = z_[i] + beta * p_[i];
+        p_[i] = z[i] + beta * p_[i];
       halo_.exchange(p_);
       // q = A p and p·q in one pass.
       double pq = 0.0;

@@ -41,7 +41,7 @@ private:
   const CsrMatrix *last_matrix_ = nullptr;
   std::uint64_t last_state_ = 0, last_fingerprint_ = 0;
   int changes_since_build_ = 0;
-  std::vector<double> x_, r_, z_, p_, q_;
+  std::vector<double> x_, r_, p_, q_;
 };
 
 /// True if every owned face has a_ij = a_ji to 1e-10 of max(|a_ij|, |a_ji|) (on all ranks).
