@@ -26,25 +26,29 @@ void IncompressibleSolver::Impl::predict_flux(bool simplec) {
   if (hbya.size() != nt)
     hbya.assign(nt, Vec3::Zero());
   // H(u) = b − Σ_N a_N u_N − (a_bd − mean a_bd) ⊙ u_P (everything but the pressure gradient).
+  const auto bcells = fv->boundary_cells();
+  std::size_t j = 0;
   for (std::size_t c = 0; c < nc; ++c) {
-    const Vec3 &bd = eq.boundary_diag[c];
+    Vec3 bd = Vec3::Zero(); // boundary_diag is zero away from boundary_cells()
+    if (j < bcells.size() && uz(bcells[j]) == c)
+      bd = eq.boundary_diag[j++];
     hbya[c] = eq.source[c] - (bd - Vec3::Constant(bd.mean())).cwiseProduct(x[c]);
   }
   const auto faces = fv->coupled_faces();
   for (std::size_t i = 0; i < faces.size(); ++i) {
     const Index o = m.owner(faces[i]), n = fv->nbr(faces[i]);
-    hbya[uz(o)] -= eq.upper[i] * x[uz(n)];
+    hbya[uz(o)] -= eq.upper(i) * x[uz(n)];
     if (n < m.n_cells())
-      hbya[uz(n)] -= eq.lower[i] * x[uz(o)];
+      hbya[uz(n)] -= eq.lower(i) * x[uz(o)];
   }
   // SIMPLEC's Σ_N a_N per cell (into b_work), while the momentum matrix is at hand.
   if (simplec) {
     std::fill(b_work.begin(), b_work.end(), 0.0);
     for (std::size_t i = 0; i < faces.size(); ++i) {
       const Index o = m.owner(faces[i]), n = fv->nbr(faces[i]);
-      b_work[uz(o)] += eq.upper[i];
+      b_work[uz(o)] += eq.upper(i);
       if (n < m.n_cells())
-        b_work[uz(n)] += eq.lower[i];
+        b_work[uz(n)] += eq.lower(i);
     }
   }
   if (steady) {
@@ -135,8 +139,8 @@ void IncompressibleSolver::Impl::predict_flux(bool simplec) {
   if (skewed) {
     const Index nb = m.n_boundary_faces();
     std::vector<Vec3> bvals(uz(nb));
-    for (Index j = 0; j < nb; ++j)
-      bvals[uz(j)] = face_h[uz(m.owner(m.n_internal_faces() + j))];
+    for (Index jf = 0; jf < nb; ++jf)
+      bvals[uz(jf)] = face_h[uz(m.owner(m.n_internal_faces() + jf))];
     gh = fv::gradient_of(*fv, std::span<const Vec3>(face_h.data(), uz(m.n_total_cells())), bvals,
                          gradient);
   }

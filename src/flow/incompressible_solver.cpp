@@ -69,7 +69,10 @@ IncompressibleSolver::Impl::Impl(const fv::FvMesh &mesh, double nu_in,
       gradient(fv::GradientScheme::parse(plain_if_auto(settings.gradient))),
       laplacian(fv::LaplacianScheme::parse(settings.laplacian, plain_if_auto(settings.gradient))),
       u_solver(settings.momentum_solver), p_solver(settings.pressure_solver),
-      u_matrix(mesh.pattern()), p_matrix(mesh.pattern()) {
+      u_matrix(mesh.pattern()),
+      p_matrix_store(shares_matrix_storage() ? nullptr
+                                             : std::make_unique<linalg::CsrMatrix>(mesh.pattern())),
+      p_matrix(p_matrix_store ? *p_matrix_store : u_matrix) {
   detail::set_flow_conditions(mesh, boundaries, flux, u, p);
   const auto &m = mesh.mesh();
   double max_k = 0.0;

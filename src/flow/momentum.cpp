@@ -9,19 +9,6 @@ namespace {
 
 std::size_t uz(Index i) { return static_cast<std::size_t>(i); }
 
-/// a += s b, in place.
-void accumulate(fv::FvMatrix<Vec3> &a, const fv::FvMatrix<Vec3> &b, double s) {
-  for (std::size_t i = 0; i < a.diag.size(); ++i) {
-    a.diag[i] += s * b.diag[i];
-    a.boundary_diag[i] += s * b.boundary_diag[i];
-    a.source[i] += s * b.source[i];
-  }
-  for (std::size_t i = 0; i < a.upper.size(); ++i) {
-    a.upper[i] += s * b.upper[i];
-    a.lower[i] += s * b.lower[i];
-  }
-}
-
 } // namespace
 
 void IncompressibleSolver::Impl::update_face_kinds() {
@@ -64,11 +51,15 @@ std::pair<double, int> IncompressibleSolver::Impl::momentum(double alpha, bool s
   // Assembled in place (transient: into the kept matrix; steady runs release it in
   // predict_flux); ∇u is computed once for the convection correction and the non-orthogonal
   // laplacian correction (the two schemes name the same gradient, see the constructor).
+  // The off-diagonals live in u_matrix (one copy, the one the U solves use) when every face has
+  // its own matrix entries.
   u_eqn = nullptr;
-  if (!u_eqn_store)
-    u_eqn_store = std::make_unique<fv::FvMatrix<Vec3>>(u);
-  else
+  if (!u_eqn_store) {
+    u_eqn_store = fv->one_entry_per_face() ? std::make_unique<fv::FvMatrix<Vec3>>(u, u_matrix)
+                                           : std::make_unique<fv::FvMatrix<Vec3>>(u);
+  } else {
     u_eqn_store->set_zero();
+  }
   auto &eqn = *u_eqn_store;
   {
     const bool lap_grad = laplacian.correction != fv::LaplacianScheme::Correction::uncorrected;
@@ -87,8 +78,13 @@ std::pair<double, int> IncompressibleSolver::Impl::momentum(double alpha, bool s
   // Relaxation of the whole A_P = diag + mean(boundary diag) of the steady part:
   // A ← A/α, b += (1 − α)/α A u_prev, so that V/A scales exactly with α (consistent
   // Rhie–Chow, see docs/flow-methods.md).
+  const auto bcells = fv->boundary_cells();
+  std::size_t j = 0;
   for (std::size_t c = 0; c < nc; ++c) {
-    const double a1 = eqn.diag[c] + eqn.boundary_diag[c].mean();
+    double bd_mean = 0.0; // boundary_diag is zero away from boundary_cells()
+    if (j < bcells.size() && uz(bcells[j]) == c)
+      bd_mean = eqn.boundary_diag[j++].mean();
+    const double a1 = eqn.diag[c] + bd_mean;
     const double extra = a1 * (1.0 / alpha - 1.0);
     eqn.diag[c] += extra;
     eqn.source[c] += extra * u_prev[c];
@@ -97,7 +93,7 @@ std::pair<double, int> IncompressibleSolver::Impl::momentum(double alpha, bool s
   }
   if (!steady) {
     const auto k = time.coefficients();
-    accumulate(eqn, fvm::ddt(time, u), 1.0);
+    eqn += fvm::ddt(time, u);
     for (std::size_t c = 0; c < nc; ++c)
       a_diag[c] += k.c0 * m.cell_volume(static_cast<Index>(c));
   }
@@ -107,10 +103,11 @@ std::pair<double, int> IncompressibleSolver::Impl::momentum(double alpha, bool s
   if (!solve)
     return {0.0, 0};
   grad_p = fv::gradient(p, gradient);
-  u_matrix.set_zero();
-  const auto faces = fv->coupled_faces();
-  for (std::size_t i = 0; i < faces.size(); ++i)
-    u_matrix.add_face(static_cast<Index>(i), u_eqn->upper[i], u_eqn->lower[i]);
+  if (!u_eqn->shares_off_diag()) {
+    u_matrix.set_zero();
+    for (std::size_t i = 0; i < u_eqn->n_off_diag(); ++i)
+      u_matrix.add_face(static_cast<Index>(i), u_eqn->upper(i), u_eqn->lower(i));
+  }
   double res = 0.0;
   int iters = 0;
   const auto &pat = u_matrix.pattern();
@@ -118,9 +115,13 @@ std::pair<double, int> IncompressibleSolver::Impl::momentum(double alpha, bool s
     if (!solve_component[uz(k)])
       continue; // the empty direction of a 2-D mesh
     auto vals = u_matrix.values();
+    std::size_t jb = 0;
     for (std::size_t c = 0; c < nc; ++c) {
       const auto ci = static_cast<Index>(c);
-      vals[uz(pat.diag_pos(ci))] = u_eqn->diag[c] + u_eqn->boundary_diag[c][k];
+      double bd = 0.0;
+      if (jb < bcells.size() && uz(bcells[jb]) == c)
+        bd = u_eqn->boundary_diag[jb++][k];
+      vals[uz(pat.diag_pos(ci))] = u_eqn->diag[c] + bd;
       b_work[c] = u_eqn->source[c][k] - m.cell_volume(ci) * grad_p[c][k];
       x_work[c] = u[ci][k];
     }

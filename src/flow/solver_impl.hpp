@@ -47,7 +47,14 @@ struct IncompressibleSolver::Impl {
   fv::GradientScheme gradient;
   fv::LaplacianScheme laplacian;
   linalg::LinearSolver u_solver, p_solver;
-  linalg::CsrMatrix u_matrix, p_matrix;
+  /// Momentum matrix (also holds the assembled equation's off-diagonals, see momentum()).
+  linalg::CsrMatrix u_matrix;
+  /// Pressure matrix: its own storage in transient runs (PISO correctors need H of the kept
+  /// momentum equation); steady runs assemble it into u_matrix's storage, whose momentum values
+  /// are dead once predict_flux has formed H (8 B per matrix entry less), unless a linear
+  /// solver is PETSc's (its Mat wraps the CsrMatrix arrays: one per matrix).
+  std::unique_ptr<linalg::CsrMatrix> p_matrix_store;
+  linalg::CsrMatrix &p_matrix;
 
   // Pressure reference (closed domains).
   bool p_fixed_level = false;    ///< some boundary face fixes p
@@ -68,6 +75,11 @@ struct IncompressibleSolver::Impl {
   std::vector<double> b_work, x_work; ///< linear-solver right side and unknowns
   std::vector<Vec3> grad_p;           ///< ∇p, cells incl. halos
   double alpha_u_used = 1.0;          ///< relaxation of the current outer iteration
+
+  [[nodiscard]] bool shares_matrix_storage() const {
+    return steady && !settings.momentum_solver.uses_petsc() &&
+           !settings.pressure_solver.uses_petsc();
+  }
 
   // Steps.
   void update_face_kinds();

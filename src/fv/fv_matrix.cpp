@@ -11,14 +11,46 @@ std::size_t uz(Index i) { return static_cast<std::size_t>(i); }
 
 template <class T>
 FvMatrix<T>::FvMatrix(VolField<T> &psi)
-    : diag(uz(psi.fv_mesh().n_cells()), 0.0), upper(psi.fv_mesh().coupled_faces().size(), 0.0),
-      lower(upper.size(), 0.0), boundary_diag(diag.size(), FieldTraits<T>::zero()),
-      source(diag.size(), FieldTraits<T>::zero()), psi_(&psi) {}
+    : diag(uz(psi.fv_mesh().n_cells()), 0.0), source(diag.size(), FieldTraits<T>::zero()),
+      boundary_diag(psi.fv_mesh().boundary_cells().size(), FieldTraits<T>::zero()), psi_(&psi),
+      n_faces_(psi.fv_mesh().coupled_faces().size()), upper_(n_faces_, 0.0), lower_(n_faces_, 0.0) {
+}
+
+template <class T>
+FvMatrix<T>::FvMatrix(VolField<T> &psi, linalg::CsrMatrix &offdiag)
+    : diag(uz(psi.fv_mesh().n_cells()), 0.0), source(diag.size(), FieldTraits<T>::zero()),
+      boundary_diag(psi.fv_mesh().boundary_cells().size(), FieldTraits<T>::zero()), psi_(&psi),
+      n_faces_(psi.fv_mesh().coupled_faces().size()), ext_(&offdiag), ext_pat_(&offdiag.pattern()) {
+  if (ext_pat_ != psi.fv_mesh().pattern().get())
+    throw RunError("FvMatrix: the off-diagonal matrix is not on the mesh's pattern");
+  if (!psi.fv_mesh().one_entry_per_face())
+    throw RunError("FvMatrix: two faces join the same cells; off-diagonals cannot be shared");
+  ext_->set_zero();
+  ext_vals_ = ext_->values();
+}
+
+template <class T>
+FvMatrix<T>::FvMatrix(const FvMatrix &o)
+    : diag(o.diag), source(o.source), boundary_diag(o.boundary_diag), psi_(o.psi_),
+      n_faces_(o.n_faces_), upper_(o.upper_), lower_(o.lower_) {
+  if (o.ext_ != nullptr) {
+    upper_.resize(n_faces_);
+    lower_.resize(n_faces_);
+    for (std::size_t i = 0; i < n_faces_; ++i) {
+      upper_[i] = o.upper(i);
+      lower_[i] = o.lower(i);
+    }
+  }
+}
 
 template <class T> void FvMatrix<T>::set_zero() {
   std::fill(diag.begin(), diag.end(), 0.0);
-  std::fill(upper.begin(), upper.end(), 0.0);
-  std::fill(lower.begin(), lower.end(), 0.0);
+  std::fill(upper_.begin(), upper_.end(), 0.0);
+  std::fill(lower_.begin(), lower_.end(), 0.0);
+  if (ext_ != nullptr) {
+    ext_->set_zero();
+    ext_vals_ = ext_->values();
+  }
   std::fill(boundary_diag.begin(), boundary_diag.end(), FieldTraits<T>::zero());
   std::fill(source.begin(), source.end(), FieldTraits<T>::zero());
 }
@@ -28,26 +60,39 @@ template <class T> FvMatrix<T> &FvMatrix<T>::operator+=(const FvMatrix &o) {
     throw RunError("FvMatrix: adding equations of different fields");
   for (std::size_t i = 0; i < diag.size(); ++i) {
     diag[i] += o.diag[i];
-    boundary_diag[i] += o.boundary_diag[i];
     source[i] += o.source[i];
   }
-  for (std::size_t i = 0; i < upper.size(); ++i) {
-    upper[i] += o.upper[i];
-    lower[i] += o.lower[i];
-  }
+  for (std::size_t i = 0; i < boundary_diag.size(); ++i)
+    boundary_diag[i] += o.boundary_diag[i];
+  for (std::size_t i = 0; i < n_faces_; ++i)
+    add_off_diag(i, o.upper(i), o.lower(i));
+  if (ext_ != nullptr)
+    ext_->mark_modified();
   return *this;
 }
 
 template <class T> FvMatrix<T> &FvMatrix<T>::operator*=(double s) {
   for (std::size_t i = 0; i < diag.size(); ++i) {
     diag[i] *= s;
-    boundary_diag[i] *= s;
     source[i] *= s;
   }
-  for (std::size_t i = 0; i < upper.size(); ++i) {
-    upper[i] *= s;
-    lower[i] *= s;
+  for (auto &v : boundary_diag)
+    v *= s;
+  if (ext_ == nullptr) {
+    for (std::size_t i = 0; i < n_faces_; ++i) {
+      upper_[i] *= s;
+      lower_[i] *= s;
+    }
+  } else {
+    for (std::size_t i = 0; i < n_faces_; ++i) {
+      ext_vals_[static_cast<std::size_t>(ext_pat_->upper_pos(static_cast<Index>(i)))] *= s;
+      const auto l = ext_pat_->lower_pos(static_cast<Index>(i));
+      if (l >= 0)
+        ext_vals_[static_cast<std::size_t>(l)] *= s;
+    }
   }
+  if (ext_ != nullptr)
+    ext_->mark_modified();
   return *this;
 }
 
@@ -57,13 +102,14 @@ template <class T> FvMatrix<T> &FvMatrix<T>::operator-=(const FvMatrix &o) {
     throw RunError("FvMatrix: subtracting equations of different fields");
   for (std::size_t i = 0; i < diag.size(); ++i) {
     diag[i] -= o.diag[i];
-    boundary_diag[i] -= o.boundary_diag[i];
     source[i] -= o.source[i];
   }
-  for (std::size_t i = 0; i < upper.size(); ++i) {
-    upper[i] -= o.upper[i];
-    lower[i] -= o.lower[i];
-  }
+  for (std::size_t i = 0; i < boundary_diag.size(); ++i)
+    boundary_diag[i] -= o.boundary_diag[i];
+  for (std::size_t i = 0; i < n_faces_; ++i)
+    add_off_diag(i, -o.upper(i), -o.lower(i));
+  if (ext_ != nullptr)
+    ext_->mark_modified();
   return *this;
 }
 
@@ -98,15 +144,20 @@ template <class T> std::vector<T> FvMatrix<T>::residual() const {
   const auto &m = fv.mesh();
   const auto &x = psi_->values();
   std::vector<T> r(diag.size());
+  const auto bc = fv.boundary_cells();
+  std::size_t k = 0;
   for (std::size_t c = 0; c < r.size(); ++c) {
-    r[c] = T(source[c] - diag[c] * x[c] - FieldTraits<T>::cmul(boundary_diag[c], x[c]));
+    T bd = FieldTraits<T>::zero();
+    if (k < bc.size() && uz(bc[k]) == c)
+      bd = boundary_diag[k++];
+    r[c] = T(source[c] - diag[c] * x[c] - FieldTraits<T>::cmul(bd, x[c]));
   }
   const auto faces = fv.coupled_faces();
   for (std::size_t i = 0; i < faces.size(); ++i) {
     const Index o = m.owner(faces[i]), n = fv.nbr(faces[i]);
-    r[uz(o)] -= upper[i] * x[uz(n)];
+    r[uz(o)] -= upper(i) * x[uz(n)];
     if (n < m.n_cells())
-      r[uz(n)] -= lower[i] * x[uz(o)];
+      r[uz(n)] -= lower(i) * x[uz(o)];
   }
   return r;
 }
@@ -123,17 +174,20 @@ std::vector<linalg::SolveReport> FvMatrix<T>::solve(linalg::LinearSolver &solver
   std::vector<double> b(n), x(n);
   std::vector<linalg::SolveReport> reports;
   constexpr int nc = FieldTraits<T>::n_components;
+  const auto bc = fv.boundary_cells();
   for (int k = 0; k < nc; ++k) {
     a.set_zero();
+    std::size_t j = 0;
     for (std::size_t c = 0; c < n; ++c) {
-      a.add_diag(static_cast<Index>(c),
-                 sign * (diag[c] + FieldTraits<T>::component(boundary_diag[c], k)));
+      T bd = FieldTraits<T>::zero();
+      if (j < bc.size() && uz(bc[j]) == c)
+        bd = boundary_diag[j++];
+      a.add_diag(static_cast<Index>(c), sign * (diag[c] + FieldTraits<T>::component(bd, k)));
       b[c] = sign * FieldTraits<T>::component(source[c], k);
       x[c] = FieldTraits<T>::component(psi_->values()[c], k);
     }
-    for (std::size_t i = 0; i < upper.size(); ++i) {
-      a.add_face(static_cast<Index>(i), sign * upper[i], sign * lower[i]);
-    }
+    for (std::size_t i = 0; i < n_faces_; ++i)
+      a.add_face(static_cast<Index>(i), sign * upper(i), sign * lower(i));
     const std::string name = nc == 1 ? psi_->name() : psi_->name() + "xyz"[k];
     reports.push_back(solver.solve(a, b, x, name));
     for (std::size_t c = 0; c < n; ++c)

@@ -4,6 +4,7 @@
 
 #include <Eigen/LU>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -29,6 +30,29 @@ FvMesh::FvMesh(const mesh::PolyMesh &m) : mesh_(&m) {
     for (Index f = patch.start; f < patch.end(); ++f) {
       coupled_.push_back(f);
       nbr_[uz(f)] = m.halo_cell(f);
+    }
+  }
+  // Boundary-condition cells: owners of faces on patches that carry a condition.
+  boundary_slot_.assign(uz(m.n_faces() - m.n_internal_faces()), -1);
+  for (Index p = 0; p < static_cast<Index>(m.patches().size()); ++p) {
+    if (is_coupled_patch(p) || is_empty_patch(p))
+      continue;
+    const auto &patch = m.patches()[uz(p)];
+    for (Index f = patch.start; f < patch.end(); ++f)
+      boundary_cells_.push_back(m.owner(f));
+  }
+  std::sort(boundary_cells_.begin(), boundary_cells_.end());
+  boundary_cells_.erase(std::unique(boundary_cells_.begin(), boundary_cells_.end()),
+                        boundary_cells_.end());
+  boundary_cells_.shrink_to_fit();
+  for (Index p = 0; p < static_cast<Index>(m.patches().size()); ++p) {
+    if (is_coupled_patch(p) || is_empty_patch(p))
+      continue;
+    const auto &patch = m.patches()[uz(p)];
+    for (Index f = patch.start; f < patch.end(); ++f) {
+      const auto it = std::lower_bound(boundary_cells_.begin(), boundary_cells_.end(), m.owner(f));
+      boundary_slot_[uz(f - m.n_internal_faces())] =
+          static_cast<Index>(it - boundary_cells_.begin());
     }
   }
   for (Index f = 0; f < m.n_faces(); ++f) {
@@ -102,6 +126,24 @@ const std::vector<Mat3> &FvMesh::least_squares_inverse() const {
     ls_inverse_ = std::move(gram);
   }
   return ls_inverse_;
+}
+
+bool FvMesh::one_entry_per_face() const {
+  if (one_entry_per_face_ < 0) {
+    const auto &pat = *pattern();
+    std::vector<bool> used(static_cast<std::size_t>(pat.nnz()), false);
+    bool unique = true;
+    for (Index i = 0; i < pat.n_faces() && unique; ++i) {
+      for (const auto pos : {pat.upper_pos(i), pat.lower_pos(i)}) {
+        if (pos < 0)
+          continue;
+        unique = unique && !used[static_cast<std::size_t>(pos)];
+        used[static_cast<std::size_t>(pos)] = true;
+      }
+    }
+    one_entry_per_face_ = unique ? 1 : 0;
+  }
+  return one_entry_per_face_ == 1;
 }
 
 const std::shared_ptr<const linalg::CsrPattern> &FvMesh::pattern() const {

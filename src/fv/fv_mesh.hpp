@@ -58,6 +58,18 @@ public:
   /// True for "empty" patches (2-D front/back): no flux, no condition.
   [[nodiscard]] bool is_empty_patch(Index p) const;
 
+  /// Owned cells with a face on a non-coupled, non-empty patch, ascending: the rows of
+  /// FvMatrix::boundary_diag (the boundary-condition diagonal is zero elsewhere).
+  [[nodiscard]] std::span<const Index> boundary_cells() const { return boundary_cells_; }
+  /// Index into boundary_cells() of the owner of boundary face f (f ≥ n_internal_faces());
+  /// -1 on coupled and empty patches.
+  [[nodiscard]] Index boundary_slot(Index f) const {
+    return boundary_slot_[uz(f - mesh_->n_internal_faces())];
+  }
+  /// True when every coupled face has its own pair of entries in pattern() (no two faces join
+  /// the same two cells), so that a CsrMatrix can hold an FvMatrix's off-diagonals.
+  [[nodiscard]] bool one_entry_per_face() const;
+
   /// Matrix pattern over owned cells with coupled faces in coupled_faces() order.
   [[nodiscard]] const std::shared_ptr<const linalg::CsrPattern> &pattern() const;
   /// Global matrix row of local cell c (contiguous per rank, rank order).
@@ -78,6 +90,8 @@ private:
   static std::size_t uz(Index i) { return static_cast<std::size_t>(i); }
   const mesh::PolyMesh *mesh_;
   std::vector<Index> coupled_, nbr_;
+  std::vector<Index> boundary_cells_, boundary_slot_;
+  mutable int one_entry_per_face_ = -1; ///< -1: not yet checked
   std::vector<double> weight_, delta_coeff_;
   std::int64_t row_start_ = 0;         ///< global matrix row of local cell 0
   std::vector<std::int64_t> halo_row_; ///< global matrix row of each halo cell

@@ -32,11 +32,9 @@ void div_impl(FvMatrix<T> &a, const fv::FaceScalars &flux, const fv::ConvectionS
     const double F = flux[uz(f)];
     const bool n_owned = n < m.n_cells();
     a.diag[uz(o)] += std::max(F, 0.0);
-    a.upper[i] += std::min(F, 0.0);
-    if (n_owned) {
+    a.add_off_diag(i, std::min(F, 0.0), n_owned ? -std::max(F, 0.0) : 0.0);
+    if (n_owned)
       a.diag[uz(n)] -= std::min(F, 0.0);
-      a.lower[i] -= std::max(F, 0.0);
-    }
     const bool from_owner = F >= 0.0;
     const Index c = from_owner ? o : n, d = from_owner ? n : o;
     const Vec3 &xf = m.face_centre(f);
@@ -65,7 +63,7 @@ void div_impl(FvMatrix<T> &a, const fv::FaceScalars &flux, const fv::ConvectionS
     for (Index f = patch.start; f < patch.end(); ++f) {
       const auto &cf = psi.coeffs(f);
       const double F = flux[uz(f)];
-      a.boundary_diag[uz(m.owner(f))] += F * cf.vi;
+      a.add_boundary_diag(f, F * cf.vi);
       a.source[uz(m.owner(f))] -= F * cf.vb;
     }
   }

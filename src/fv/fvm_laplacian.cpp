@@ -57,8 +57,7 @@ void laplacian_impl(FvMatrix<T> &a, const Gamma &gamma, VolField<T> &psi,
     const Index f = faces[i], o = m.owner(f), n = fv.nbr(f);
     const double gf = gamma(f);
     const double coef = gf * m.face_area_magnitude(f) * fv.delta_coeff(f);
-    a.upper[i] += coef;
-    a.lower[i] += coef;
+    a.add_off_diag(i, coef, coef);
     a.diag[uz(o)] -= coef;
     const bool n_owned = n < m.n_cells();
     if (n_owned)
@@ -84,7 +83,7 @@ void laplacian_impl(FvMatrix<T> &a, const Gamma &gamma, VolField<T> &psi,
       const Index o = m.owner(f);
       const auto &c = psi.coeffs(f);
       const double gs = gamma(f) * m.face_area_magnitude(f);
-      a.boundary_diag[uz(o)] += gs * c.gi;
+      a.add_boundary_diag(f, gs * c.gi);
       a.source[uz(o)] -= gs * c.gb;
       if (correct && c.fraction > 0.0) {
         a.source[uz(o)] -= gamma(f) * c.fraction * fv::dot_grad(g[uz(o)], fv.correction(f));

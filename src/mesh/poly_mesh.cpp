@@ -29,6 +29,7 @@ PolyMesh::PolyMesh(std::vector<Vec3> points, std::vector<Index> face_point_offse
     n_cells = max_cell + 1;
   }
   n_cells_ = n_cells;
+  n_points_ = static_cast<Index>(points_.size());
   // Readers and generators grow these by push_back: give back the spare capacity (up to half
   // of the mesh's topology memory) before the geometry is added.
   points_.shrink_to_fit();
@@ -42,6 +43,19 @@ PolyMesh::PolyMesh(std::vector<Vec3> points, std::vector<Index> face_point_offse
   // Released (not just cleared: `= {}` keeps the capacity); rebuilt by cell_faces() on first use.
   std::vector<Index>().swap(cell_face_offsets_);
   std::vector<Index>().swap(cell_faces_);
+}
+
+void PolyMesh::release_points() {
+  std::vector<Vec3>().swap(points_);
+  std::vector<Index>().swap(face_point_offsets_);
+  std::vector<Index>().swap(face_points_);
+  points_released_ = true;
+}
+
+void PolyMesh::throw_points_released() {
+  throw RunError("mesh: the point coordinates and face-point lists were released after the "
+                 "geometry was built (PolyMesh::release_points); whatever needs them (field "
+                 "output, mesh motion, probes located by faces) must be set up before");
 }
 
 void PolyMesh::check_topology() const {

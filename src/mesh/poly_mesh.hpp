@@ -60,7 +60,8 @@ public:
            std::vector<Patch> patches, Index n_cells = -1);
 
   // --- counts -------------------------------------------------------------------------------
-  [[nodiscard]] Index n_points() const { return static_cast<Index>(points_.size()); }
+  /// Number of points (also after release_points()).
+  [[nodiscard]] Index n_points() const { return n_points_; }
   [[nodiscard]] Index n_faces() const { return static_cast<Index>(owner_.size()); }
   [[nodiscard]] Index n_internal_faces() const { return static_cast<Index>(neighbour_.size()); }
   [[nodiscard]] Index n_boundary_faces() const { return n_faces() - n_internal_faces(); }
@@ -73,16 +74,39 @@ public:
   [[nodiscard]] Index n_total_cells() const { return n_cells_ + n_halo_cells(); }
 
   // --- topology -----------------------------------------------------------------------------
-  [[nodiscard]] const std::vector<Vec3> &points() const { return points_; }
-  [[nodiscard]] const Vec3 &point(Index p) const { return points_[static_cast<std::size_t>(p)]; }
+  /// The point coordinates and face-point lists: RunError after release_points().
+  [[nodiscard]] const std::vector<Vec3> &points() const {
+    require_points();
+    return points_;
+  }
+  [[nodiscard]] const Vec3 &point(Index p) const {
+    require_points();
+    return points_[static_cast<std::size_t>(p)];
+  }
   [[nodiscard]] std::span<const Index> face_points(Index f) const {
+    require_points();
     const auto b = static_cast<std::size_t>(face_point_offsets_[static_cast<std::size_t>(f)]);
     const auto e = static_cast<std::size_t>(face_point_offsets_[static_cast<std::size_t>(f) + 1]);
     return {face_points_.data() + b, e - b};
   }
   /// CSR arrays of the face-point lists (size n_faces()+1 and total point references).
-  [[nodiscard]] const std::vector<Index> &face_point_offsets() const { return face_point_offsets_; }
-  [[nodiscard]] const std::vector<Index> &face_point_list() const { return face_points_; }
+  [[nodiscard]] const std::vector<Index> &face_point_offsets() const {
+    require_points();
+    return face_point_offsets_;
+  }
+  [[nodiscard]] const std::vector<Index> &face_point_list() const {
+    require_points();
+    return face_points_;
+  }
+  /// Frees the point coordinates and the face-point lists (≈ 90 B per hexahedral cell): the
+  /// geometry (face centres and areas, cell centres and volumes) and the topology (owner,
+  /// neighbour, patches, cell faces) stay. For runs that need nothing point-based afterwards
+  /// (no field output, mesh motion, distribution, quality checks or probes located by faces):
+  /// set those up first. Later calls of points(), point(), face_points(), face_point_offsets()
+  /// and face_point_list() throw vtank::RunError; the points cannot be rebuilt from the rest.
+  void release_points();
+  /// False after release_points().
+  [[nodiscard]] bool has_points() const { return !points_released_; }
   [[nodiscard]] Index owner(Index f) const { return owner_[static_cast<std::size_t>(f)]; }
   /// Neighbour cell of an internal face (f < n_internal_faces()).
   [[nodiscard]] Index neighbour(Index f) const { return neighbour_[static_cast<std::size_t>(f)]; }
@@ -163,8 +187,15 @@ private:
   void check_topology() const;
   void build_cell_faces() const;
   void compute_geometry();
+  void require_points() const {
+    if (points_released_)
+      throw_points_released();
+  }
+  [[noreturn]] static void throw_points_released();
 
   std::vector<Vec3> points_;
+  Index n_points_ = 0;
+  bool points_released_ = false;
   std::vector<Index> face_point_offsets_{0};
   std::vector<Index> face_points_;
   std::vector<Index> owner_;
