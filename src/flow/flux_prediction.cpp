@@ -34,21 +34,22 @@ void IncompressibleSolver::Impl::predict_flux(bool simplec) {
       bd = eq.boundary_diag[j++];
     hbya[c] = eq.source[c] - (bd - Vec3::Constant(bd.mean())).cwiseProduct(x[c]);
   }
+  // With SIMPLEC's Σ_N a_N per cell (into b_work) in the same face loop (separate sums, each in
+  // face order as before).
   const auto faces = fv->coupled_faces();
+  if (simplec)
+    std::fill(b_work.begin(), b_work.end(), 0.0);
   for (std::size_t i = 0; i < faces.size(); ++i) {
     const Index o = m.owner(faces[i]), n = fv->nbr(faces[i]);
-    hbya[uz(o)] -= eq.upper(i) * x[uz(n)];
-    if (n < m.n_cells())
-      hbya[uz(n)] -= eq.lower(i) * x[uz(o)];
-  }
-  // SIMPLEC's Σ_N a_N per cell (into b_work), while the momentum matrix is at hand.
-  if (simplec) {
-    std::fill(b_work.begin(), b_work.end(), 0.0);
-    for (std::size_t i = 0; i < faces.size(); ++i) {
-      const Index o = m.owner(faces[i]), n = fv->nbr(faces[i]);
-      b_work[uz(o)] += eq.upper(i);
-      if (n < m.n_cells())
-        b_work[uz(n)] += eq.lower(i);
+    const double up = eq.upper(i);
+    hbya[uz(o)] -= up * x[uz(n)];
+    if (simplec)
+      b_work[uz(o)] += up;
+    if (n < m.n_cells()) {
+      const double lo = eq.lower(i);
+      hbya[uz(n)] -= lo * x[uz(o)];
+      if (simplec)
+        b_work[uz(n)] += lo;
     }
   }
   if (steady) {

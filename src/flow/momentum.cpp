@@ -3,6 +3,7 @@
 #include "vtank/flow/solver_impl.hpp"
 
 #include <algorithm>
+#include <cstring>
 
 namespace vtank::flow {
 namespace {
@@ -41,6 +42,30 @@ void IncompressibleSolver::Impl::update_face_kinds() {
     }
   }
   p_fixed_level = fv->global_sum(fixes_p ? 1.0 : 0.0) > 0.0;
+}
+
+void IncompressibleSolver::Impl::keep_grad_p_source() {
+  const auto &m = fv->mesh();
+  const auto nt = uz(m.n_total_cells());
+  grad_p_source.resize(nt + uz(m.n_boundary_faces()));
+  std::copy(p.values().begin(), p.values().begin() + static_cast<long>(nt), grad_p_source.begin());
+  for (Index f = m.n_internal_faces(); f < m.n_faces(); ++f)
+    grad_p_source[nt + uz(f - m.n_internal_faces())] = p.boundary_value(f);
+}
+
+bool IncompressibleSolver::Impl::grad_p_current() const {
+  const auto &m = fv->mesh();
+  const auto nt = uz(m.n_total_cells());
+  if (grad_p.size() != nt || grad_p_source.size() != nt + uz(m.n_boundary_faces()))
+    return false;
+  // Bit patterns, not values (−0 ≠ +0, NaN = NaN): the gradient is a function of exactly these.
+  bool same = std::memcmp(grad_p_source.data(), p.values().data(), nt * sizeof(double)) == 0;
+  for (Index f = m.n_internal_faces(); same && f < m.n_faces(); ++f) {
+    same = std::memcmp(&grad_p_source[nt + uz(f - m.n_internal_faces())], &p.boundary_value(f),
+                       sizeof(double)) == 0;
+  }
+  // Every rank decides alike (the gradient's halo exchange is collective).
+  return fv->global_sum(same ? 0.0 : 1.0) == 0.0;
 }
 
 std::pair<double, int> IncompressibleSolver::Impl::momentum(double alpha, bool solve) {
@@ -102,7 +127,9 @@ std::pair<double, int> IncompressibleSolver::Impl::momentum(double alpha, bool s
   u_eqn = u_eqn_store.get();
   if (!solve)
     return {0.0, 0};
-  grad_p = fv::gradient(p, gradient);
+  if (!grad_p_current())
+    grad_p = fv::gradient(p, gradient);
+  std::vector<double>().swap(grad_p_source);
   if (!u_eqn->shares_off_diag()) {
     u_matrix.set_zero();
     for (std::size_t i = 0; i < u_eqn->n_off_diag(); ++i)

@@ -29,30 +29,40 @@ std::pair<double, int> IncompressibleSolver::Impl::pressure_corrector(double rel
     else if (kind == FaceFluxKind::none)
       flux[uz(f)] = 0.0;
   }
-  std::fill(rhs_base.begin(), rhs_base.end(), 0.0); // Σ_f F*_f first
-  for (Index f = 0; f < m.n_faces(); ++f) {
+  // Σ_f F*_f per cell (into rhs_base, faces in index order) and the pressure matrix (negated
+  // Laplacian, positive definite) with (V/A)_f, assembled once per momentum matrix (the PISO
+  // correctors and non-orthogonal passes reuse it and its preconditioner). Internal faces
+  // (coupled_faces() begins with them, in order) do both in one loop; each sum keeps its order.
+  const auto faces = fv->coupled_faces();
+  const bool assemble = !p_matrix_current;
+  std::fill(rhs_base.begin(), rhs_base.end(), 0.0);
+  if (assemble)
+    p_matrix.set_zero();
+  auto matrix_face = [&](std::size_t i) {
+    const Index f = faces[i], o = m.owner(f), n = fv->nbr(f);
+    const double coef = rau_face[uz(f)] * m.face_area_magnitude(f) * fv->delta_coeff(f);
+    p_matrix.add_face(static_cast<Index>(i), -coef, -coef);
+    p_matrix.add_diag(o, coef);
+    if (n < m.n_cells())
+      p_matrix.add_diag(n, coef);
+  };
+  for (Index f = 0; f < nif; ++f) {
+    rhs_base[uz(m.owner(f))] += flux[uz(f)];
+    rhs_base[uz(m.neighbour(f))] -= flux[uz(f)];
+    if (assemble)
+      matrix_face(uz(f));
+  }
+  for (Index f = nif; f < m.n_faces(); ++f) {
     rhs_base[uz(m.owner(f))] += flux[uz(f)];
     const Index n = fv->nbr(f);
     if (n >= 0 && n < m.n_cells())
       rhs_base[uz(n)] -= flux[uz(f)];
   }
-  // Pressure matrix (negated Laplacian, positive definite) with (V/A)_f; assembled once per
-  // momentum matrix (the PISO correctors and non-orthogonal passes reuse it and its
-  // preconditioner).
-  const auto faces = fv->coupled_faces();
-  const bool assemble = !p_matrix_current;
-  std::fill(b_work.begin(), b_work.end(), 0.0);
   if (assemble) {
-    p_matrix.set_zero();
-    for (std::size_t i = 0; i < faces.size(); ++i) {
-      const Index f = faces[i], o = m.owner(f), n = fv->nbr(f);
-      const double coef = rau_face[uz(f)] * m.face_area_magnitude(f) * fv->delta_coeff(f);
-      p_matrix.add_face(static_cast<Index>(i), -coef, -coef);
-      p_matrix.add_diag(o, coef);
-      if (n < m.n_cells())
-        p_matrix.add_diag(n, coef);
-    }
+    for (std::size_t i = uz(nif); i < faces.size(); ++i)
+      matrix_face(i); // processor faces
   }
+  std::fill(b_work.begin(), b_work.end(), 0.0);
   for (Index f = nif; f < m.n_faces(); ++f) {
     if (fv->nbr(f) >= 0 || face_kind[uz(f - nif)] != FaceFluxKind::pressure)
       continue;
@@ -161,6 +171,7 @@ std::pair<double, int> IncompressibleSolver::Impl::pressure_corrector(double rel
     p.correct_boundary_conditions(p.time());
   }
   grad_p = fv::gradient(p, gradient);
+  keep_grad_p_source();
   for (std::size_t c = 0; c < nc; ++c)
     u[static_cast<Index>(c)] = hbya[c] - rau[c] * grad_p[c];
   u.correct_boundary_conditions(u.time());
@@ -170,7 +181,8 @@ std::pair<double, int> IncompressibleSolver::Impl::pressure_corrector(double rel
     std::vector<Vec3>().swap(hbya);
     std::vector<double>().swap(rau);
     std::vector<double>().swap(rau_face);
-    std::vector<Vec3>().swap(grad_p); // recomputed by the next momentum predictor
+    // ∇p is kept for the next momentum predictor (reused there if p is unchanged): alive
+    // through the momentum assembly, which is below the pressure solve's peak.
   }
   return {res0, iters};
 }

@@ -74,7 +74,11 @@ struct IncompressibleSolver::Impl {
   std::vector<double> rhs_base;
   std::vector<double> b_work, x_work; ///< linear-solver right side and unknowns
   std::vector<Vec3> grad_p;           ///< ∇p, cells incl. halos
-  double alpha_u_used = 1.0;          ///< relaxation of the current outer iteration
+  /// p (cells incl. halos, then boundary faces) of which grad_p is the gradient, kept from the
+  /// end of a corrector to the next momentum predictor, which then reuses grad_p if p is
+  /// bit-for-bit the same (else, e.g. after a boundary update, it recomputes it).
+  std::vector<double> grad_p_source;
+  double alpha_u_used = 1.0; ///< relaxation of the current outer iteration
 
   [[nodiscard]] bool shares_matrix_storage() const {
     return steady && !settings.momentum_solver.uses_petsc() &&
@@ -82,6 +86,8 @@ struct IncompressibleSolver::Impl {
   }
 
   // Steps.
+  void keep_grad_p_source();
+  [[nodiscard]] bool grad_p_current() const;
   void update_face_kinds();
   void find_reference_cell();
   /// Momentum predictor with relaxation alpha; returns max initial residual and iterations.
