@@ -133,7 +133,7 @@ int run(const CfdOptions &o) {
     write_file_atomically(output / "resolved_case.toml", resolved_text(o, resolved));
   }
   comm.barrier();
-  const mesh::PolyMesh local = mesh::distribute(std::move(*global), comm);
+  mesh::PolyMesh local = mesh::distribute(std::move(*global), comm);
   global.reset();
   const fv::FvMesh fv(local);
   flow::IncompressibleSolver solver(fv, c.fluid.kinematic_viscosity(), flow::flow_boundaries(c),
@@ -146,6 +146,11 @@ int run(const CfdOptions &o) {
   }
   solver.initialise_fluxes();
   CfdOutputs out(c, fv, comm, output);
+  if (!c.output.write_fields) {
+    // Nothing point-based is needed after this (probes and line samples are located, no field
+    // output): free the point coordinates and face-point lists (≈ 90 B per hexahedral cell).
+    local.release_points();
+  }
   if (comm.is_root()) {
     log::info("vtank cfd {}: {} cells on {} rank(s), nu = {:.6g} m^2/s, {} -> {}",
               o.input.file.string(), global_cells, comm.size(), solver.nu(), c.run.algorithm,
