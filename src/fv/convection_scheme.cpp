@@ -47,6 +47,7 @@ private:
 class LinearUpwind : public ConvectionScheme {
 public:
   [[nodiscard]] std::string name() const override { return "linear_upwind"; }
+  [[nodiscard]] unsigned stencil_terms() const override { return FaceStencil::grad_cf; }
   [[nodiscard]] double correction(const FaceStencil &s) const override { return s.grad_c_f; }
 };
 

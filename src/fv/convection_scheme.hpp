@@ -21,6 +21,8 @@ struct FaceStencil {
   double grad_c_f = 0.0;  ///< ∇φ_C·(x_f − x_C)
   double grad_d_f = 0.0;  ///< ∇φ_D·(x_f − x_D)
   double w_c = 0.5;       ///< linear-interpolation weight of C
+  /// Entries a scheme may read (ConvectionScheme::stencil_terms()); φ_C, φ_D and w_c always.
+  enum Term : unsigned { grad_cd = 1U, grad_cf = 2U, grad_df = 4U, all_terms = 7U };
 };
 
 class ConvectionScheme {
@@ -29,6 +31,10 @@ public:
   [[nodiscard]] virtual std::string name() const = 0;
   /// Whether the correction uses cell gradients (then the caller supplies them).
   [[nodiscard]] virtual bool needs_gradient() const { return true; }
+  /// Gradient entries of the stencil that correction() reads (FaceStencil::Term bits); the
+  /// caller may leave the others at 0. Default: all (a scheme that declares fewer must not read
+  /// the rest, tests/fv/test_convection_stencil.cpp).
+  [[nodiscard]] virtual unsigned stencil_terms() const { return FaceStencil::all_terms; }
   /// φ_f − φ_C, the explicit deferred correction to upwind.
   [[nodiscard]] virtual double correction(const FaceStencil &s) const = 0;
 };

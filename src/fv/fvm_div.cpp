@@ -24,6 +24,7 @@ void div_impl(FvMatrix<T> &a, const fv::FaceScalars &flux, const fv::ConvectionS
   if (scheme.needs_gradient() && g.size() < uz(m.n_total_cells()))
     throw RunError("fvm::div: the scheme needs the gradient of all cells");
   const bool use_g = scheme.needs_gradient();
+  const unsigned terms = scheme.stencil_terms();
   const auto faces = fv.coupled_faces();
   const auto &x = psi.values();
   constexpr int nc = fv::FieldTraits<T>::n_components;
@@ -46,9 +47,13 @@ void div_impl(FvMatrix<T> &a, const fv::FaceScalars &flux, const fv::ConvectionS
       s.phi_d = component(x[uz(d)], k);
       s.w_c = from_owner ? fv.weight(f) : 1.0 - fv.weight(f);
       if (use_g) {
-        s.grad_c_cd = grad_dot(g[uz(c)], k, dcd);
-        s.grad_c_f = grad_dot(g[uz(c)], k, xf - m.cell_centre(c));
-        s.grad_d_f = grad_dot(g[uz(d)], k, xf - m.cell_centre(d));
+        // Only the entries the scheme reads (linear upwind: ∇φ_C·(x_f − x_C) alone).
+        if ((terms & fv::FaceStencil::grad_cd) != 0U)
+          s.grad_c_cd = grad_dot(g[uz(c)], k, dcd);
+        if ((terms & fv::FaceStencil::grad_cf) != 0U)
+          s.grad_c_f = grad_dot(g[uz(c)], k, xf - m.cell_centre(c));
+        if ((terms & fv::FaceStencil::grad_df) != 0U)
+          s.grad_d_f = grad_dot(g[uz(d)], k, xf - m.cell_centre(d));
       }
       fv::FieldTraits<T>::set_component(corr, k, F * scheme.correction(s));
     }
