@@ -4,12 +4,14 @@
 // rejection of non-symmetric matrices, aggregate reuse, and no PETSc initialisation.
 #include "poisson_grid.hpp"
 #include "vtank/core/error.hpp"
+#include "vtank/linalg/amg.hpp"
 #include "vtank/linalg/amg_solver.hpp"
 #include "vtank/linalg/linear_solver.hpp"
 #include "vtank/linalg/petsc_session.hpp"
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 
@@ -137,6 +139,37 @@ TEST(Amg, SolutionEqualsBoomerAmgAndLu) {
   const double scale = max_abs(x_lu);
   EXPECT_LT(max_diff(x_amg, x_lu, false), 1e-9 * scale);
   EXPECT_LT(max_diff(x_amg, x_hypre, false), 1e-9 * scale);
+}
+
+/// The cycle (fused residual sweeps, W-cycle, coarse correction) is a symmetric positive
+/// definite operator, as CG needs: <M⁻¹u, v> = <u, M⁻¹v> to rounding and <M⁻¹u, u> > 0, on a
+/// 2-D (W below level 0) and a 3-D (W from level 0) matrix with at least 3 levels.
+TEST(Amg, CycleIsASymmetricPositiveDefiniteOperator) {
+  for (const auto &dims : {std::array<int, 3>{64, 64, 1}, std::array<int, 3>{24, 24, 24}}) {
+    Poisson sys(dims[0], dims[1], dims[2]);
+    AmgHierarchy h;
+    h.build(sys.a);
+    ASSERT_GE(h.n_levels(), 3);
+    const auto n = sys.b.size();
+    std::vector<double> u(n), v(n), mu(n), mv(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      u[i] = std::sin(0.7 * static_cast<double>(i)) + 0.2;
+      v[i] = std::cos(0.31 * static_cast<double>(i * i % 977));
+    }
+    h.apply(u, mu);
+    h.apply(v, mv);
+    double muv = 0.0, umv = 0.0, muu = 0.0, scale = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      muv += mu[i] * v[i];
+      umv += u[i] * mv[i];
+      muu += mu[i] * u[i];
+      scale += std::abs(mu[i] * v[i]) + std::abs(u[i] * mv[i]);
+    }
+    std::printf("%dx%dx%d: <Mu,v> = %.15e, <u,Mv> = %.15e, <Mu,u> = %.3e\n", dims[0], dims[1],
+                dims[2], muv, umv, muu);
+    EXPECT_LT(std::abs(muv - umv), 1e-12 * scale);
+    EXPECT_GT(muu, 0.0);
+  }
 }
 
 TEST(Amg, StandaloneCyclesConverge) {
