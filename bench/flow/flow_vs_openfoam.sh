@@ -4,18 +4,21 @@
 #   bench/flow/flow_vs_openfoam.sh [build-dir] [part ...]
 # parts: ico     icoFoam cavity 200×200, Δt 2.5e-4, PISO 2 correctors: wall/CPU ms per step
 #                (steps 21..220 of an impulsive start; start-up excluded)
-#        steady  simpleFoam laminar cavity 129², Re 100/400/1000: iterations and wall time to
-#                convergence (initial residuals of p and U < 1e-6), centreline RMS vs Ghia
+#        steady  simpleFoam laminar cavity 129², Re 100/400/1000: iterations, wall and CPU time to
+#                convergence (initial residuals of p and U < 1e-6), centreline RMS vs Ghia;
+#                simpleFoam at each U relaxation (and p relTol) of FOAM_RELAX_U (below),
+#                vtank with the case file and like for like (U 0.9, simpleFoam's p relTol)
 #        dfg     simpleFoam laminar DFG 2D-1 (Re 20) on vtank's dfg_cylinder_2d levels 1-3
 #                (DFG_LEVELS), exported by flow_mesh_export: C_D, C_L, Δp vs Schäfer & Turek
 #        pitz2d  simpleFoam laminar on the 2-D pitzDaily tutorial mesh (nu 1e-3): iterations and
-#                wall time to convergence (initial residuals < 1e-5)
+#                wall/CPU time to convergence (initial residuals < 1e-5), relaxations as steady
 #        pitz3d  simpleFoam laminar on pitzDaily extruded to 50 mm with 80 cells in z (978 000
 #                hexahedra, nu 1e-3): s per iteration (iterations 3..8) on 1 and 2 ranks,
 #                speedup, peak RSS per cell
 # (default: all). Needs apt-get install -y openfoam openfoam-examples and, for the vtank column,
 # a build with the vtank executable (cmake --build BUILD --target vtank). Environment: WORK=dir
-# keeps the cases there (default: a temporary directory, removed), NICE (default 10).
+# keeps the cases there (default: a temporary directory, removed), NICE (default 10),
+# FOAM_RELAX_U (simpleFoam settings of the steady parts, see foam_steady_runs).
 # Peak memory: /usr/bin/time -v maximum resident set size of the serial run over the cells.
 set -euo pipefail
 HERE=$(cd "$(dirname "$0")" && pwd)
@@ -88,35 +91,81 @@ part_ico() {
   say "vtank cfd cavity 200x200 (steps 21..220): wall_per_step_s=${T[vtank_ico_wall]} cpu_per_step_s=${T[vtank_ico_cpu]} max_rss_kb=$(field "$b" max_rss_kb)"
 }
 
-part_steady() {
-  for re in 100 400 1000; do
-    local c="$WORK/simple129_re$re" t0 t1
-    foam_simple_cavity "$c" 129 "$re" 1e-6
-    run blockMesh -case "$c" > "$c/log.blockMesh"
+# foam_cpu LOG: user + system seconds of the /usr/bin/time -v report in a timed log.
+foam_cpu() {
+  awk '/User time \(seconds\)|System time \(seconds\)/ { s += $NF } END { print s }' "$1"
+}
+# foam_steady_runs BASE LABEL: simpleFoam on copies of the steady case BASE, one per entry of
+# FOAM_RELAX_U ("ALPHA" = U relaxed ALPHA, "ALPHA:RELTOL" = also p relTol RELTOL; default
+# "0.9 0.95 0.97 0.98 0.97:0.2 0.98:0.2"); one result line each; sets FOAM_BEST (the case with
+# the least CPU time among the converged runs), FOAM_BEST_CPU and FOAM_09_CPU (entry "0.9").
+foam_steady_runs() {
+  local base=$1 label=$2 v a prel c t0 t1 cpu best_cpu=""
+  FOAM_BEST=""; FOAM_09_CPU=""
+  for v in ${FOAM_RELAX_U:-0.9 0.95 0.97 0.98 0.97:0.2 0.98:0.2}; do
+    a=${v%%:*}; prel=""; [[ $v == *:* ]] && prel=${v#*:}
+    c="${base}_u${v/:/_p}"
+    foam_steady_variant "$base" "$c" "$a" "$prel"
     t0=$(now)
     timed "$c/log.simpleFoam" simpleFoam -case "$c"
     t1=$(now)
-    run postProcess -case "$c" -func writeCellCentres -latestTime > "$c/log.postProcess"
-    say "openfoam simpleFoam cavity 129^2 Re $re: wall_s=$(echo "$t1 - $t0" | bc) $(python3 "$HERE/foam_log.py" "$c/log.simpleFoam" 0) $(python3 "$HERE/ghia_rms.py" foam "$c" "$re" "$DATA")"
+    cpu=$(foam_cpu "$c/log.simpleFoam")
+    local it
+    it=$(grep -oP 'converged in \K[0-9]+' "$c/log.simpleFoam" || true)
+    say "openfoam simpleFoam $label, U relaxed $a${prel:+, p relTol $prel}: wall_s=$(echo "$t1 - $t0" | bc) cpu_s=$cpu iterations=${it:-not-converged} $(python3 "$HERE/foam_log.py" "$c/log.simpleFoam" 0 | sed 's/steps=[0-9]* //')"
+    [[ $v == 0.9 ]] && FOAM_09_CPU=$cpu
+    if [[ -n $it ]] && { [[ -z $best_cpu ]] || (( $(echo "$cpu < $best_cpu" | bc) )); }; then
+      best_cpu=$cpu; FOAM_BEST=$c
+    fi
+  done
+  FOAM_BEST_CPU=$best_cpu
+}
+# steady_ratios KEY VTANK_LINE VTANK09_LINE: ratio rows (CPU) against simpleFoam's fastest and
+# like for like at U relaxation 0.9.
+steady_ratios() {
+  local v v9
+  v=$(field "$2" cpu_s); v9=$(field "$3" cpu_s)
+  [[ -n $FOAM_BEST_CPU && -n $v ]] && T[$1_best]="$FOAM_BEST_CPU $v $(echo "$FOAM_BEST_CPU / $v" | bc -l | cut -c1-5) ${FOAM_BEST##*_u}"
+  [[ -n $FOAM_09_CPU && -n $v9 ]] && T[$1_09]="$FOAM_09_CPU $v9 $(echo "$FOAM_09_CPU / $v9" | bc -l | cut -c1-5)"
+  return 0
+}
+
+part_steady() {
+  for re in 100 400 1000; do
+    local c="$WORK/simple129_re$re"
+    foam_simple_cavity "$c" 129 "$re" 1e-6
+    run blockMesh -case "$c" > "$c/log.blockMesh"
+    foam_steady_runs "$c" "cavity 129^2 Re $re"
+    if [[ -n $FOAM_BEST ]]; then
+      run postProcess -case "$FOAM_BEST" -func writeCellCentres -latestTime > "$FOAM_BEST/log.postProcess"
+      say "openfoam fastest (U relaxed ${FOAM_BEST##*_u}) Re $re: $(python3 "$HERE/ghia_rms.py" foam "$FOAM_BEST" "$re" "$DATA")"
+    fi
     if have_vtank_cfd; then
-      local v
-      v=$(vtank_run "$WORK/vtank_cavity129_re$re" -- "$CASES/cavity_simple_129.toml" --set "fluid.nu=$(awk "BEGIN { print 1 / $re }")" --set "solver.max_iterations=${VTANK_MAX_ITERATIONS:-20000}")
-      say "vtank cfd cavity 129^2 Re $re: $v $(python3 "$HERE/ghia_rms.py" csv "$WORK/vtank_cavity129_re$re/u_centreline.csv" "$WORK/vtank_cavity129_re$re/v_centreline.csv" "$re" "$DATA" 2>&1 | tail -1)"
+      local v v9 o="$WORK/vtank_cavity129_re$re" nu
+      nu=$(awk "BEGIN { print 1 / $re }")
+      v=$(vtank_run "$o" -- "$CASES/cavity_simple_129.toml" --set "fluid.nu=$nu" --set "solver.max_iterations=${VTANK_MAX_ITERATIONS:-20000}")
+      say "vtank cfd cavity 129^2 Re $re (case file): $v $(python3 "$HERE/ghia_rms.py" csv "$o/u_centreline.csv" "$o/v_centreline.csv" "$re" "$DATA" 2>&1 | tail -1)"
+      # Like for like with simpleFoam's case: U relaxed 0.9, p relTol 0.05.
+      v9=$(vtank_run "${o}_u0.9" -- "$CASES/cavity_simple_129.toml" --set "fluid.nu=$nu" --set solver.relax_u=0.9 --set solvers.p.rel_tol=0.05 --set "solver.max_iterations=${VTANK_MAX_ITERATIONS:-20000}")
+      say "vtank cfd cavity 129^2 Re $re (U relaxed 0.9, p rel_tol 0.05): $v9"
+      steady_ratios "cavity$re" "$v" "$v9"
     fi
   done
   have_vtank_cfd || say "vtank cfd steady cavity: not available in $BUILD"
 }
 
 part_pitz2d() {
-  local c="$WORK/pitz2d" t0 t1
+  local c="$WORK/pitz2d"
   foam_pitz_laminar "$c" 1 20000 1
   run blockMesh -case "$c" > "$c/log.blockMesh"
-  t0=$(now)
-  timed "$c/log.simpleFoam" simpleFoam -case "$c"
-  t1=$(now)
-  say "openfoam simpleFoam laminar pitzDaily 2-D (12225 cells): wall_s=$(echo "$t1 - $t0" | bc) $(python3 "$HERE/foam_log.py" "$c/log.simpleFoam" 0)"
+  foam_steady_runs "$c" "laminar pitzDaily 2-D (12225 cells)"
   have_vtank_cfd || { say "vtank cfd pitzDaily 2-D: not available in $BUILD"; return; }
-  say "vtank cfd pitzDaily 2-D (same mesh): $(vtank_run "$WORK/vtank_pitz2d" -- "$CASES/pitz2d_laminar.toml" --set "mesh.file=\"$c\"" --set "solver.max_iterations=${VTANK_MAX_ITERATIONS:-20000}")"
+  local v v9
+  v=$(vtank_run "$WORK/vtank_pitz2d" -- "$CASES/pitz2d_laminar.toml" --set "mesh.file=\"$c\"" --set "solver.max_iterations=${VTANK_MAX_ITERATIONS:-20000}")
+  say "vtank cfd pitzDaily 2-D (same mesh, case file): $v"
+  v9=$(vtank_run "$WORK/vtank_pitz2d_u0.9" -- "$CASES/pitz2d_laminar.toml" --set "mesh.file=\"$c\"" --set solver.relax_u=0.9 --set solvers.p.rel_tol=0.1 --set "solver.max_iterations=${VTANK_MAX_ITERATIONS:-20000}")
+  say "vtank cfd pitzDaily 2-D (U relaxed 0.9, p rel_tol 0.1): $v9"
+  steady_ratios pitz2d "$v" "$v9"
 }
 
 part_pitz3d() {
@@ -177,7 +226,22 @@ speedup() { # speedup KEY1 KEY2: T[KEY1] / T[KEY2]
 
 for p in $PARTS; do "part_$p"; done
 
-if (( ${#T[@]} > 0 )); then
+# Time to converged (CPU s, user + system of the whole process): against simpleFoam's fastest
+# relaxation of FOAM_RELAX_U, and like for like at U relaxation 0.9.
+steady_keys=(cavity100 cavity400 cavity1000 pitz2d)
+if [[ -n ${T[cavity100_best]:-}${T[cavity400_best]:-}${T[cavity1000_best]:-}${T[pitz2d_best]:-} ]]; then
+  say ""
+  say "| to converged, CPU s | simpleFoam fastest (U relax) | vtank (case file) | ratio | simpleFoam 0.9 | vtank 0.9 | ratio 0.9 |"
+  say "|---|---|---|---|---|---|---|"
+  for k in "${steady_keys[@]}"; do
+    [[ -n ${T[${k}_best]:-} ]] || continue
+    read -r fb vb rb ab <<< "${T[${k}_best]}"
+    read -r f9 v9 r9 <<< "${T[${k}_09]:-- - -}"
+    say "| $k | $fb ($ab) | $vb | $rb | $f9 | $v9 | $r9 |"
+  done
+fi
+
+if [[ -n ${T[foam_ico_wall]:-}${T[foam_pitz3d_1_wall]:-} ]]; then
   say ""
   say "| per step (s) | OpenFOAM | vtank | ratio (OpenFOAM / vtank; target >= 2) |"
   say "|---|---|---|---|"

@@ -116,6 +116,16 @@ EOT
   } > "$case/system/fvSolution"
 }
 
+# foam_steady_variant SRC DST ALPHA [P_RELTOL]: a copy of the steady case SRC (mesh included) in
+# DST with U relaxed ALPHA and, if given, the p solver's relTol set to P_RELTOL.
+foam_steady_variant() {
+  local src=$1 dst=$2 a=$3 prel=${4:-}
+  rm -rf "$dst"; mkdir -p "$dst"
+  cp -r "$src/system" "$src/constant" "$src/0" "$dst/"
+  sed -i -E "s/equations \{ U [0-9.]+; \}/equations { U $a; }/" "$dst/system/fvSolution"
+  [[ -z $prel ]] || sed -i -E "s/^( *p \{ solver GAMG;.* relTol )[0-9.]+;/\1$prel;/" "$dst/system/fvSolution"
+}
+
 # simpleFoam laminar on the tutorial pitzDaily geometry (step height 25.4 mm, inlet 10 m/s) with
 # NZ cells over a depth of DEPTH_MM (NZ = 1, 1 mm: the 2-D tutorial mesh, 12 225 cells; NZ = 80,
 # 50 mm: 978 000 hexahedra of about the in-plane size). For NZ > 1 the front and back become
