@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <span>
 
 namespace vtank::flow {
 namespace {
@@ -135,30 +136,32 @@ std::pair<double, int> IncompressibleSolver::Impl::momentum(double alpha, bool s
     for (std::size_t i = 0; i < u_eqn->n_off_diag(); ++i)
       u_matrix.add_face(static_cast<Index>(i), u_eqn->upper(i), u_eqn->lower(i));
   }
+  // The three components in one call (symgs: one pass over the matrix for all of them,
+  // bit-identical to three solves); diagonal and right side 3 per cell, u solved in place.
+  std::vector<double> diag3(3 * nc), b3(3 * nc);
+  std::size_t jb = 0;
+  for (std::size_t c = 0; c < nc; ++c) {
+    const auto ci = static_cast<Index>(c);
+    Vec3 bd = Vec3::Zero();
+    if (jb < bcells.size() && uz(bcells[jb]) == c)
+      bd = u_eqn->boundary_diag[jb++];
+    for (int k = 0; k < 3; ++k) {
+      diag3[3 * c + uz(k)] = u_eqn->diag[c] + bd[k];
+      b3[3 * c + uz(k)] = u_eqn->source[c][k] - m.cell_volume(ci) * grad_p[c][k];
+    }
+  }
+  const std::span<double> x3(reinterpret_cast<double *>(u.values().data()), 3 * nc);
+  const auto reps = u_solver.solve_components(u_matrix, diag3, b3, x3, solve_component, "U");
   double res = 0.0;
   int iters = 0;
-  const auto &pat = u_matrix.pattern();
   for (int k = 0; k < 3; ++k) {
     if (!solve_component[uz(k)])
       continue; // the empty direction of a 2-D mesh
-    auto vals = u_matrix.values();
-    std::size_t jb = 0;
-    for (std::size_t c = 0; c < nc; ++c) {
-      const auto ci = static_cast<Index>(c);
-      double bd = 0.0;
-      if (jb < bcells.size() && uz(bcells[jb]) == c)
-        bd = u_eqn->boundary_diag[jb++][k];
-      vals[uz(pat.diag_pos(ci))] = u_eqn->diag[c] + bd;
-      b_work[c] = u_eqn->source[c][k] - m.cell_volume(ci) * grad_p[c][k];
-      x_work[c] = u[ci][k];
-    }
-    const auto rep = u_solver.solve(u_matrix, b_work, x_work, std::string("U") + "xyz"[k]);
+    const auto &rep = reps[uz(k)];
     if (!std::isfinite(rep.initial_residual))
       throw RunError("momentum: non-finite residual");
     res = std::max(res, rep.initial_residual);
     iters += rep.iterations;
-    for (std::size_t c = 0; c < nc; ++c)
-      u[static_cast<Index>(c)][k] = x_work[c];
   }
   u.correct_boundary_conditions(u.time());
   return {res, iters};
