@@ -33,7 +33,9 @@ public:
   /// 0 iterations). Each component keeps its own stopping rule and sweep count, and the result
   /// is bit-identical to three solve() calls with the diagonal written into `a`, but each sweep
   /// reads the matrix once for all components and sends one halo message per neighbour.
-  /// report[k].field = field + "xyz"[k].
+  /// report[k].field = field + "xyz"[k]. If x has room for the halo rows too (3 (n_rows +
+  /// n_halo) values, as a cell field with halo cells), the sweeps run in it (no copy; its halo
+  /// entries are overwritten with the owners' values), else in an internal copy.
   std::array<SolveReport, 3> solve_components(const CsrMatrix &a, std::span<const double> diag,
                                               std::span<const double> b, std::span<double> x,
                                               std::array<bool, 3> active,

@@ -86,9 +86,16 @@ SmoothSolver::solve_components(const CsrMatrix &a, std::span<const double> diag,
     rep[k].converged = !active[k];
     rep[k].reason = active[k] ? "" : "component not solved";
   }
-  x3_.resize(3 * (n + static_cast<std::size_t>(p.n_halo())));
-  std::copy(x.begin(), x.begin() + static_cast<std::ptrdiff_t>(3 * n), x3_.begin());
-  halo_.exchange(x3_, 3);
+  // Sweeps run in the caller's x when it has room for the halo rows (e.g. a cell field with
+  // its halo cells), else in a copy.
+  const std::size_t n_all = 3 * (n + static_cast<std::size_t>(p.n_halo()));
+  const bool in_place = x.size() >= n_all;
+  if (!in_place) {
+    x3_.resize(n_all);
+    std::copy(x.begin(), x.begin() + static_cast<std::ptrdiff_t>(3 * n), x3_.begin());
+  }
+  const std::span<double> xs = in_place ? x.first(n_all) : std::span<double>(x3_);
+  halo_.exchange(xs, 3);
   const Position *rp = p.row_ptr().data();
   const Index *cols = p.local_cols().data();
   const double *vals = a.values().data();
@@ -96,7 +103,7 @@ SmoothSolver::solve_components(const CsrMatrix &a, std::span<const double> diag,
   double xsum[3] = {0.0, 0.0, 0.0};
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t k = 0; k < 3; ++k)
-      xsum[k] += x3_[3 * i + k];
+      xsum[k] += xs[3 * i + k];
   detail::sum_over_ranks(p, xsum, 3, "SmoothSolver");
   double xbar[3];
   for (std::size_t k = 0; k < 3; ++k)
@@ -111,13 +118,13 @@ SmoothSolver::solve_components(const CsrMatrix &a, std::span<const double> diag,
         [&](Position k, Index c) {
           const double v = vals[k];
           for (std::size_t m = 0; m < 3; ++m) {
-            ax[m] += v * x3_[3 * static_cast<std::size_t>(c) + m];
+            ax[m] += v * xs[3 * static_cast<std::size_t>(c) + m];
             rowsum[m] += v;
           }
         },
         [&] {
           for (std::size_t m = 0; m < 3; ++m) {
-            ax[m] += diag[3 * i + m] * x3_[3 * i + m];
+            ax[m] += diag[3 * i + m] * xs[3 * i + m];
             rowsum[m] += diag[3 * i + m];
           }
         });
@@ -170,10 +177,10 @@ SmoothSolver::solve_components(const CsrMatrix &a, std::span<const double> diag,
   while (any() && it < o.max_iter) {
     const int sweeps = std::min(per_check, o.max_iter - it);
     for (int s = 0; s < sweeps; ++s) {
-      sweep3(p, vals, diag.data(), b.data(), inv3_.data(), x3_.data(), true);
-      halo_.exchange(x3_, 3);
-      sweep3(p, vals, diag.data(), b.data(), inv3_.data(), x3_.data(), false);
-      halo_.exchange(x3_, 3);
+      sweep3(p, vals, diag.data(), b.data(), inv3_.data(), xs.data(), true);
+      halo_.exchange(xs, 3);
+      sweep3(p, vals, diag.data(), b.data(), inv3_.data(), xs.data(), false);
+      halo_.exchange(xs, 3);
     }
     it += sweeps;
     double r[3] = {0.0, 0.0, 0.0};
@@ -184,11 +191,11 @@ SmoothSolver::solve_components(const CsrMatrix &a, std::span<const double> diag,
           [&](Position k, Index c) {
             const double v = vals[k];
             for (std::size_t m = 0; m < 3; ++m)
-              s[m] -= v * x3_[3 * static_cast<std::size_t>(c) + m];
+              s[m] -= v * xs[3 * static_cast<std::size_t>(c) + m];
           },
           [&] {
             for (std::size_t m = 0; m < 3; ++m)
-              s[m] -= diag[3 * i + m] * x3_[3 * i + m];
+              s[m] -= diag[3 * i + m] * xs[3 * i + m];
           });
       for (std::size_t m = 0; m < 3; ++m)
         r[m] += std::abs(s[m]);
@@ -216,8 +223,9 @@ SmoothSolver::solve_components(const CsrMatrix &a, std::span<const double> diag,
     }
     rep[k].setup_seconds = setup;
     rep[k].solve_seconds = solve;
-    for (std::size_t i = 0; i < n; ++i)
-      x[3 * i + k] = x3_[3 * i + k];
+    if (!in_place)
+      for (std::size_t i = 0; i < n; ++i)
+        x[3 * i + k] = x3_[3 * i + k];
   }
   return rep;
 }

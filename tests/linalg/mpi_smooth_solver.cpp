@@ -157,6 +157,14 @@ int main(int argc, char **argv) {
         for (std::size_t i = 0; i < n; ++i)
           bad_components += xk1[i] != x3[3 * i + k];
       }
+      // In place: an x with room for the halo rows gives the same bits (no internal copy).
+      std::vector<double> x3h(3 * (n + static_cast<std::size_t>(pat.n_halo())), 0.0);
+      const auto r3h = LinearSolver(options("symgs", "none"))
+                           .solve_components(a3, diag3, b3, x3h, {true, true, true}, "U");
+      for (std::size_t k = 0; k < 3; ++k)
+        bad_components += r3h[k].iterations != r3[k].iterations;
+      for (std::size_t i = 0; i < 3 * n; ++i)
+        bad_components += x3h[i] != x3[i];
       const auto component_errors = comm.sum(std::int64_t{bad_components});
       // 1e-11 normalised residual: the solutions (values O(0.1–10)) agree to ~1e-8.
       const bool ok = halo_errors == 0 && rs.converged && rd.converged && rk.converged &&
