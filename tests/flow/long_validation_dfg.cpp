@@ -69,8 +69,9 @@ TEST(ValidationDFG, Steady2D1) {
 // iterations, 6 s: ≈ 1 100 s CPU on one core (`ctest --test-dir BUILD -L long -R Periodic2D2
 // --output-on-failure`). St and C_D,max meet the bar; C_L,max does NOT (+2.42 % measured, of which
 // ≈ 4 points are PIMPLE splitting error at Courant number 3.4; the outer- and Δt-converged value of
-// this mesh is estimated at ≈ −2 %, docs/flow-verification.md, DFG 2D-2): this test fails on
-// C_L,max until the example moves to a finer mesh run at Co ≲ 1.7 with converged outer iterations.
+// this mesh is estimated at ≈ −2 % or lower, docs/flow-verification.md, DFG 2D-2): this test fails
+// on C_L,max until the example moves to a finer mesh run at Co ≲ 1.7 with converged outer
+// iterations.
 TEST(ValidationDFG, Periodic2D2) {
   const double st_ref = 0.30184, cd_max_ref = 3.22739, cl_max_ref = 0.98658;
   CaseRun run("14_dfg_2d2", {});
