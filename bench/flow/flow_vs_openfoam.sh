@@ -96,23 +96,27 @@ foam_cpu() {
   awk '/User time \(seconds\)|System time \(seconds\)/ { s += $NF } END { print s }' "$1"
 }
 # foam_steady_runs BASE LABEL: simpleFoam on copies of the steady case BASE, one per entry of
-# FOAM_RELAX_U ("ALPHA" = U relaxed ALPHA, "ALPHA:RELTOL" = also p relTol RELTOL; default
-# "0.9 0.95 0.97 0.98 0.97:0.2 0.98:0.2"); one result line each; sets FOAM_BEST (the case with
+# FOAM_RELAX_U ("ALPHA" = U relaxed ALPHA, "ALPHA:RELTOL" = also p relTol RELTOL,
+# "ALPHA:RELTOL:bicgstab" = also U by PBiCGStab + DILU instead of symGaussSeidel; default
+# "0.9 0.95 0.97 0.98 0.97:0.2 0.98:0.2 0.97:0.2:bicgstab 0.98:0.2:bicgstab"); one result line
+# each; sets FOAM_BEST (the case with
 # the least CPU time among the converged runs), FOAM_BEST_CPU and FOAM_09_CPU (entry "0.9").
 foam_steady_runs() {
   local base=$1 label=$2 v a prel c t0 t1 cpu best_cpu=""
   FOAM_BEST=""; FOAM_09_CPU=""
-  for v in ${FOAM_RELAX_U:-0.9 0.95 0.97 0.98 0.97:0.2 0.98:0.2}; do
-    a=${v%%:*}; prel=""; [[ $v == *:* ]] && prel=${v#*:}
-    c="${base}_u${v/:/_p}"
-    foam_steady_variant "$base" "$c" "$a" "$prel"
+  for v in ${FOAM_RELAX_U:-0.9 0.95 0.97 0.98 0.97:0.2 0.98:0.2 0.97:0.2:bicgstab 0.98:0.2:bicgstab}; do
+    local fields usolver
+    IFS=: read -r -a fields <<< "$v"
+    a=${fields[0]}; prel=${fields[1]:-}; usolver=${fields[2]:-}
+    c="${base}_u${a}${prel:+_p$prel}${usolver:+_$usolver}"
+    foam_steady_variant "$base" "$c" "$a" "$prel" "$usolver"
     t0=$(now)
     timed "$c/log.simpleFoam" simpleFoam -case "$c"
     t1=$(now)
     cpu=$(foam_cpu "$c/log.simpleFoam")
     local it
     it=$(grep -oP 'converged in \K[0-9]+' "$c/log.simpleFoam" || true)
-    say "openfoam simpleFoam $label, U relaxed $a${prel:+, p relTol $prel}: wall_s=$(echo "$t1 - $t0" | bc) cpu_s=$cpu iterations=${it:-not-converged} $(python3 "$HERE/foam_log.py" "$c/log.simpleFoam" 0 | sed 's/steps=[0-9]* //')"
+    say "openfoam simpleFoam $label, U relaxed $a${prel:+, p relTol $prel}${usolver:+, U by PBiCGStab+DILU}: wall_s=$(echo "$t1 - $t0" | bc) cpu_s=$cpu iterations=${it:-not-converged} $(python3 "$HERE/foam_log.py" "$c/log.simpleFoam" 0 | sed 's/steps=[0-9]* //')"
     [[ $v == 0.9 ]] && FOAM_09_CPU=$cpu
     if [[ -n $it ]] && { [[ -z $best_cpu ]] || (( $(echo "$cpu < $best_cpu" | bc) )); }; then
       best_cpu=$cpu; FOAM_BEST=$c
@@ -145,9 +149,10 @@ part_steady() {
       nu=$(awk "BEGIN { print 1 / $re }")
       v=$(vtank_run "$o" -- "$CASES/cavity_simple_129.toml" --set "fluid.nu=$nu" --set "solver.max_iterations=${VTANK_MAX_ITERATIONS:-20000}")
       say "vtank cfd cavity 129^2 Re $re (case file): $v $(python3 "$HERE/ghia_rms.py" csv "$o/u_centreline.csv" "$o/v_centreline.csv" "$re" "$DATA" 2>&1 | tail -1)"
-      # Like for like with simpleFoam's case: U relaxed 0.9, p relTol 0.05.
-      v9=$(vtank_run "${o}_u0.9" -- "$CASES/cavity_simple_129.toml" --set "fluid.nu=$nu" --set solver.relax_u=0.9 --set solvers.p.rel_tol=0.05 --set "solver.max_iterations=${VTANK_MAX_ITERATIONS:-20000}")
-      say "vtank cfd cavity 129^2 Re $re (U relaxed 0.9, p rel_tol 0.05): $v9"
+      # Like for like with simpleFoam's case: U relaxed 0.9 and solved by symmetric Gauss-Seidel,
+      # p relTol 0.05.
+      v9=$(vtank_run "${o}_u0.9" -- "$CASES/cavity_simple_129.toml" --set "fluid.nu=$nu" --set solver.relax_u=0.9 --set solvers.p.rel_tol=0.05 --set 'solvers.U.solver="symgs"' --set 'solvers.U.preconditioner="none"' --set "solver.max_iterations=${VTANK_MAX_ITERATIONS:-20000}")
+      say "vtank cfd cavity 129^2 Re $re (U relaxed 0.9 by symgs, p rel_tol 0.05): $v9"
       steady_ratios "cavity$re" "$v" "$v9"
     fi
   done

@@ -116,14 +116,21 @@ EOT
   } > "$case/system/fvSolution"
 }
 
-# foam_steady_variant SRC DST ALPHA [P_RELTOL]: a copy of the steady case SRC (mesh included) in
-# DST with U relaxed ALPHA and, if given, the p solver's relTol set to P_RELTOL.
+# foam_steady_variant SRC DST ALPHA [P_RELTOL [U_SOLVER]]: a copy of the steady case SRC (mesh
+# included) in DST with U relaxed ALPHA and, if given, the p solver's relTol set to P_RELTOL;
+# U_SOLVER "bicgstab" replaces the U smoothSolver (symGaussSeidel) by PBiCGStab with DILU, same
+# tolerance and relTol.
 foam_steady_variant() {
-  local src=$1 dst=$2 a=$3 prel=${4:-}
+  local src=$1 dst=$2 a=$3 prel=${4:-} usolver=${5:-}
   rm -rf "$dst"; mkdir -p "$dst"
   cp -r "$src/system" "$src/constant" "$src/0" "$dst/"
   sed -i -E "s/equations \{ U [0-9.]+; \}/equations { U $a; }/" "$dst/system/fvSolution"
   [[ -z $prel ]] || sed -i -E "s/^( *p \{ solver GAMG;.* relTol )[0-9.]+;/\1$prel;/" "$dst/system/fvSolution"
+  case $usolver in
+    "") ;;
+    bicgstab) sed -i -E "s/^( *U \{ solver )smoothSolver; smoother symGaussSeidel;/\1PBiCGStab; preconditioner DILU;/" "$dst/system/fvSolution" ;;
+    *) echo "foam_steady_variant: unknown U solver '$usolver'" >&2; return 1 ;;
+  esac
 }
 
 # simpleFoam laminar on the tutorial pitzDaily geometry (step height 25.4 mm, inlet 10 m/s) with
