@@ -3,6 +3,12 @@
 // convection + relaxed diagonal) matrices on an n³ grid, solved to SIMPLE's stopping rule.
 //   linear_solver_bench p|u N SOLVES [solver.key=value ...] [components=3]
 //   linear_solver_bench mesh POLYMESH_CASE SOLVES [solver.key=value ...]
+//   linear_solver_bench file SYSTEM SOLVES [solver.key=value ...] [components=1]
+// "file": a momentum system written by a run with VTANK_LINALG_DUMP=SYSTEM:N (the N-th
+// solve_components call, linalg/system_dump.hpp; e.g. the cavity's U at SIMPLE iteration N),
+// solved SOLVES times from its dumped initial guess by solve_components (components=1: three
+// separate solve() calls with each diagonal written into the matrix, as before solve_components);
+// defaults U's stopping rule of the bench cases (tolerance 1e-8, rel_tol 0.1).
 // "mesh": the pressure Laplacian of an OpenFOAM mesh (e.g. the pitzDaily 3-D case that
 // flow_vs_openfoam.sh / foam_cases.sh build): face coefficients |S_f|²/(d·S_f) scaled by a
 // drifting 1:10 factor per solve (like SIMPLEC's 1/(a_P − H1) weights), fixed value on the patch
@@ -13,6 +19,7 @@
 // (e.g. -vtank_pc_hypre_boomeramg_relax_type_all symmetric-SOR/Jacobi).
 #include "vtank/linalg/linear_solver.hpp"
 #include "vtank/linalg/petsc_session.hpp"
+#include "vtank/linalg/system_dump.hpp"
 #include "vtank/mesh/foam_mesh.hpp"
 #include "vtank/mesh/partition.hpp"
 #include "vtank/par/communicator.hpp"
@@ -129,6 +136,64 @@ int mesh_bench(const std::string &path, int solves, const SolverOptions &o) {
   return 0;
 }
 
+/// A dumped momentum system (see the file comment), solved SOLVES times.
+int file_bench(const std::string &path, int solves, const SolverOptions &o, bool separate) {
+  const DumpedSystem sys = read_system(path);
+  const auto n = static_cast<std::size_t>(sys.pattern->n_rows());
+  CsrMatrix a = *sys.a;
+  LinearSolver solver(o);
+  std::array<bool, 3> active{};
+  for (std::size_t k = 0; k < 3; ++k) // the empty direction of a 2-D mesh: all-zero right side
+    for (std::size_t i = 0; i < n && !active[k]; ++i)
+      active[k] = sys.b[3 * i + k] != 0.0 || sys.x[3 * i + k] != 0.0;
+  double cpu = 0.0, sum_x = 0.0;
+  long iterations = 0;
+  std::vector<double> bk(n), xk(n);
+  for (int s = 0; s < solves; ++s) {
+    std::vector<double> x = sys.x;
+    std::array<SolveReport, 3> reps;
+    const std::clock_t t0 = std::clock();
+    if (!separate) {
+      a.mark_modified(); // a new matrix every solve, as in a SIMPLE iteration
+      reps = solver.solve_components(a, sys.diag, sys.b, x, active, "U");
+    } else {
+      for (std::size_t k = 0; k < 3; ++k) {
+        if (!active[k])
+          continue;
+        auto vals = a.values();
+        for (std::size_t i = 0; i < n; ++i) {
+          vals[static_cast<std::size_t>(a.pattern().diag_pos(static_cast<Index>(i)))] =
+              sys.diag[3 * i + k];
+          bk[i] = sys.b[3 * i + k];
+          xk[i] = x[3 * i + k];
+        }
+        reps[k] = solver.solve(a, bk, xk, std::string("U") + "xyz"[k]);
+        for (std::size_t i = 0; i < n; ++i)
+          x[3 * i + k] = xk[i];
+      }
+    }
+    cpu += static_cast<double>(std::clock() - t0) / CLOCKS_PER_SEC;
+    for (std::size_t k = 0; k < 3; ++k) {
+      if (!active[k])
+        continue;
+      iterations += reps[k].iterations;
+      if (!reps[k].converged)
+        std::printf("solve %d not converged: %s\n", s, reps[k].summary().c_str());
+      if (s == 0)
+        std::printf("  %s\n", reps[k].summary().c_str());
+    }
+    sum_x = 0.0;
+    for (const double v : x)
+      sum_x += std::abs(v);
+  }
+  std::printf("file %s (%zu cells) %s+%s%s: cpu_per_solve_s=%.6f iterations_per_solve=%.2f "
+              "(all components) sum|x|=%.10e\n",
+              path.c_str(), n, o.solver.c_str(), o.preconditioner.c_str(),
+              separate ? " (components=1)" : "", cpu / solves,
+              static_cast<double>(iterations) / solves, sum_x);
+  return 0;
+}
+
 } // namespace
 
 int main(int argc, char **argv) {
@@ -139,9 +204,15 @@ int main(int argc, char **argv) {
   }
   const bool momentum = std::string(argv[1]) == "u";
   const bool on_mesh = std::string(argv[1]) == "mesh";
-  const int n = on_mesh ? 0 : std::stoi(argv[2]), solves = std::stoi(argv[3]);
+  const bool on_file = std::string(argv[1]) == "file";
+  const int n = on_mesh || on_file ? 0 : std::stoi(argv[2]), solves = std::stoi(argv[3]);
   std::map<std::string, std::string> kv;
-  if (momentum)
+  if (on_file)
+    kv = {{"solver", "bicgstab"},
+          {"preconditioner", "dilu"},
+          {"tolerance", "1e-8"},
+          {"rel_tol", "0.1"}};
+  else if (momentum)
     kv = {{"solver", "symgs"}, {"tolerance", "1e-5"}, {"rel_tol", "0.1"}};
   else
     kv = {{"tolerance", "1e-6"}, {"rel_tol", "0.1"}};
@@ -153,6 +224,7 @@ int main(int argc, char **argv) {
   // components=3 (u only): the three velocity components of one matrix by
   // LinearSolver::solve_components (one matrix pass per sweep) instead of three solves.
   const bool components = kv.count("components") > 0 && kv["components"] == "3";
+  const bool separate = kv.count("components") > 0 && kv["components"] == "1";
   kv.erase("components");
   const auto o = SolverOptions::from_map(kv, "bench");
   // PETSc only where the options use it, finalised before MPI (MpiSession above).
@@ -161,6 +233,8 @@ int main(int argc, char **argv) {
     petsc = std::make_unique<PetscSession>();
   if (on_mesh)
     return mesh_bench(argv[2], solves, o);
+  if (on_file)
+    return file_bench(argv[2], solves, o, separate);
   auto id = [&](int i, int j, int k) { return static_cast<Index>(i + n * (j + n * k)); };
   std::vector<Index> owner, neighbour;
   std::vector<int> dir;

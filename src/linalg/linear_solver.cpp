@@ -2,8 +2,10 @@
 
 #include "vtank/core/error.hpp"
 #include "vtank/linalg/amg_solver.hpp"
+#include "vtank/linalg/bicgstab_solver.hpp"
 #include "vtank/linalg/petsc_session.hpp"
 #include "vtank/linalg/smooth_solver.hpp"
+#include "vtank/linalg/system_dump.hpp"
 #include "vtank/linalg/value_fingerprint.hpp"
 
 #include <petscksp.h>
@@ -134,8 +136,9 @@ struct LinearSolver::Impl {
   int changes_since_pc = 0; // changed matrices solved with the current preconditioner
   bool pc_rebuilt = false;  // the last sync asked for a new preconditioner
   Convergence conv;
-  SmoothSolver smoother; // solver = "symgs": no PETSc objects at all
-  AmgSolver amg;         // own AMG (cg+amg or amg): no PETSc objects either
+  SmoothSolver smoother;   // solver = "symgs": no PETSc objects at all
+  AmgSolver amg;           // own AMG (cg+amg or amg): no PETSc objects either
+  BicgstabSolver bicgstab; // bicgstab + ilu / dilu: vtank's own, no PETSc objects
 
   ~Impl() { destroy(); }
   void destroy() {
@@ -443,8 +446,12 @@ LinearSolver::solve_components(CsrMatrix &a, std::span<const double> diag,
   const auto n = static_cast<std::size_t>(a.n_rows());
   if (b.size() < 3 * n || x.size() < 3 * n || diag.size() < 3 * n)
     throw RunError("LinearSolver::solve_components: vector size mismatch");
+  if (const auto path = dump_path_for_this_call(); !path.empty())
+    write_system(path, a, diag, b, x); // VTANK_LINALG_DUMP=PATH:N (system_dump.hpp)
   if (options_.solver == "symgs")
     return impl_->smoother.solve_components(a, diag, b, x, active, options_, field);
+  if (options_.uses_own_bicgstab())
+    return impl_->bicgstab.solve_components(a, diag, b, x, active, options_, field);
   std::array<SolveReport, 3> rep;
   std::vector<double> bk(n), xk(n);
   for (std::size_t k = 0; k < 3; ++k) {
@@ -478,6 +485,8 @@ SolveReport LinearSolver::solve(const CsrMatrix &m, std::span<const double> b, s
     return s.smoother.solve(m, b, x, options_, field);
   if (options_.solver == "amg" || options_.preconditioner == "amg")
     return s.amg.solve(m, b, x, options_, field);
+  if (options_.uses_own_bicgstab())
+    return s.bicgstab.solve(m, b, x, options_, field);
   const auto t0 = std::chrono::steady_clock::now();
   if (s.pattern != m.shared_pattern())
     s.create(m.shared_pattern(), options_);

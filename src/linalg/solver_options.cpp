@@ -69,7 +69,7 @@ const std::vector<std::string> &SolverOptions::solver_names() {
 
 const std::vector<std::string> &SolverOptions::preconditioner_names() {
   static const std::vector<std::string> names{"boomeramg", "gamg", "bjacobi_ilu", "ilu",
-                                              "jacobi",    "none", "amg"};
+                                              "jacobi",    "none", "amg",         "dilu"};
   return names;
 }
 
@@ -82,6 +82,9 @@ void SolverOptions::validate(const std::string &key_path) const {
   if (preconditioner == "amg" && solver != "cg" && solver != "amg" && solver != "symgs")
     bad("preconditioner", "'amg' (vtank's own aggregation AMG) preconditions solver = cg only "
                           "(or use solver = amg for AMG cycles alone)");
+  if (preconditioner == "dilu" && solver != "bicgstab")
+    bad("preconditioner", "'dilu' (vtank's own diagonal incomplete LU) preconditions "
+                          "solver = bicgstab only");
   if (!(tolerance >= 0.0))
     bad("tolerance", "must be >= 0");
   if (!(rel_tol >= 0.0 && rel_tol < 1.0))
@@ -137,7 +140,12 @@ SolverOptions SolverOptions::from_map(const std::map<std::string, std::string> &
 }
 
 bool SolverOptions::uses_petsc() const {
-  return solver != "symgs" && solver != "amg" && !(solver == "cg" && preconditioner == "amg");
+  return solver != "symgs" && solver != "amg" && !(solver == "cg" && preconditioner == "amg") &&
+         !uses_own_bicgstab();
+}
+
+bool SolverOptions::uses_own_bicgstab() const {
+  return solver == "bicgstab" && (preconditioner == "ilu" || preconditioner == "dilu");
 }
 
 SolverOptions SolverOptions::symmetric_default() {

@@ -27,14 +27,18 @@ struct SolverOptions {
   /// method and no preconditioner: OpenFOAM's smoothSolver + symGaussSeidel, see SmoothSolver)
   /// | amg (V-cycles of vtank's own aggregation AMG alone, like OpenFOAM's GAMG; AmgSolver)
   std::string solver = "cg";
-  std::string preconditioner = "boomeramg"; ///< amg (own aggregation AMG, cg only) | boomeramg |
-                                            ///< gamg | bjacobi_ilu | ilu | jacobi | none
-  double tolerance = 1e-6;                  ///< absolute bound on the normalised residual (-)
-  double rel_tol = 0.0;                     ///< bound relative to the initial residual (-), 0 = off
-  int max_iter = 1000;                      ///< iteration cap; hitting it gives converged = false
-  int min_iter = 0;                         ///< iterations done even when already converged
-  int gmres_restart = 30;                   ///< GMRES restart length
-  int n_sweeps = 1;                         ///< symgs: sweeps between residual checks
+  /// amg (own aggregation AMG, cg only) | boomeramg | gamg | bjacobi_ilu (PETSc) | ilu | dilu
+  /// (bicgstab only) | jacobi | none. bicgstab + ilu / dilu run vtank's own BiCGStab with
+  /// ILU(0) / DILU (BicgstabSolver, no PETSc; on several ranks rank-local factors = block
+  /// Jacobi, like PETSc's bjacobi_ilu); ilu with cg or gmres is PETSc's ILU (bjacobi_ilu on
+  /// several ranks).
+  std::string preconditioner = "boomeramg";
+  double tolerance = 1e-6; ///< absolute bound on the normalised residual (-)
+  double rel_tol = 0.0;    ///< bound relative to the initial residual (-), 0 = off
+  int max_iter = 1000;     ///< iteration cap; hitting it gives converged = false
+  int min_iter = 0;        ///< iterations done even when already converged
+  int gmres_restart = 30;  ///< GMRES restart length
+  int n_sweeps = 1;        ///< symgs: sweeps between residual checks
   /// Krylov solvers: 0 or 1 = rebuild the preconditioner whenever the matrix values change;
   /// N > 1 = build it on one matrix and keep it for the next N − 1 changed matrices (rebuild
   /// every N changed matrices). The Krylov method always uses the current matrix, so the solve
@@ -45,6 +49,8 @@ struct SolverOptions {
   void validate(const std::string &key_path = "solver") const;
   /// False when the solve runs on vtank's own code alone (symgs, amg, cg + amg): no PETSc.
   [[nodiscard]] bool uses_petsc() const;
+  /// True for bicgstab + ilu / dilu: vtank's own BicgstabSolver (docs/linalg-krylov.md).
+  [[nodiscard]] bool uses_own_bicgstab() const;
   /// Valid names of `solver` and `preconditioner`.
   static const std::vector<std::string> &solver_names();
   static const std::vector<std::string> &preconditioner_names();

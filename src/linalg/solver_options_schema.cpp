@@ -18,7 +18,10 @@ const config::Schema<SolverOptions> &solver_options_schema() {
         .one_of(O::preconditioner_names())
         .defaults("boomeramg")
         .doc("preconditioner (boomeramg = hypre algebraic multigrid; amg = vtank's own "
-             "aggregation AMG, with solver = cg, no PETSc)");
+             "aggregation AMG, with solver = cg, no PETSc; ilu = ILU(0) and dilu = diagonal "
+             "incomplete LU as OpenFOAM's DILU: with solver = bicgstab vtank's own BiCGStab, "
+             "no PETSc, rank-local factors on several ranks (block Jacobi); bjacobi_ilu = "
+             "PETSc's block-Jacobi ILU(0); ilu with cg/gmres = PETSc's ILU)");
     s.number("tolerance", &O::tolerance)
         .non_negative()
         .defaults(1e-6)

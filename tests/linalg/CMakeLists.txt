@@ -22,3 +22,15 @@ foreach(np 1 2)
   set_tests_properties(linalg.mpi_amg.np${np} PROPERTIES LABELS unit
                        ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;${VTANK_MPI_TEST_ENVIRONMENT}")
 endforeach()
+# MPI: vtank's own BiCGStab + ILU(0)/DILU (block Jacobi across ranks) on 1 and 2 ranks equals
+# the serial solve to tolerance, no PETSc.
+add_executable(linalg_mpi_bicgstab mpi_bicgstab.cpp)
+vtank_target_flags(linalg_mpi_bicgstab)
+target_link_libraries(linalg_mpi_bicgstab PRIVATE vtank::linalg)
+foreach(np 1 2)
+  add_test(NAME linalg.mpi_bicgstab.np${np}
+           COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${np} --oversubscribe
+                   $<TARGET_FILE:linalg_mpi_bicgstab>)
+  set_tests_properties(linalg.mpi_bicgstab.np${np} PROPERTIES LABELS unit
+                       ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;${VTANK_MPI_TEST_ENVIRONMENT}")
+endforeach()

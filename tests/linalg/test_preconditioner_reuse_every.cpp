@@ -50,7 +50,8 @@ TEST_P(ReuseEvery, RebuildsEveryNthChangeAndStillConverges) {
     }
     EXPECT_LT(diff, 1e-6 * scale) << "step " << step;
     // A rebuilt set-up is that of a fresh solver (same bits); a kept one is not (it was built on
-    // an older matrix), which shows that PETSc really kept it.
+    // an older matrix), which shows that the solver (PETSc's KSP for cg + boomeramg, vtank's own
+    // BicgstabSolver for bicgstab + ilu) really kept it.
     if (step % 3 == 0)
       EXPECT_EQ(x, z) << "step " << step;
     else

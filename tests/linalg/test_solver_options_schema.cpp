@@ -32,7 +32,7 @@ TEST(SolverOptionsSchema, ReadsTableAndFillsDefaults) {
 TEST(SolverOptionsSchema, BadValuesNameFileLineAndKey) {
   EXPECT_EQ(error_of("[solvers.p]\npreconditioner = \"jacoby\"\n"),
             "case.toml:2: solvers.p.preconditioner: value 'jacoby' is not allowed; allowed values: "
-            "boomeramg, gamg, bjacobi_ilu, ilu, jacobi, none, amg, did you mean 'jacobi'?");
+            "boomeramg, gamg, bjacobi_ilu, ilu, jacobi, none, amg, dilu, did you mean 'jacobi'?");
   EXPECT_EQ(error_of("[solvers.p]\ntolerence = 1e-8\n"),
             "case.toml:2: solvers.p.tolerence: unknown key 'tolerence', did you mean 'tolerance'?");
   EXPECT_EQ(error_of("[solvers.p]\ntolerance = 0\nrel_tol = 0\n"),
