@@ -142,10 +142,7 @@ int file_bench(const std::string &path, int solves, const SolverOptions &o, bool
   const auto n = static_cast<std::size_t>(sys.pattern->n_rows());
   CsrMatrix a = *sys.a;
   LinearSolver solver(o);
-  std::array<bool, 3> active{};
-  for (std::size_t k = 0; k < 3; ++k) // the empty direction of a 2-D mesh: all-zero right side
-    for (std::size_t i = 0; i < n && !active[k]; ++i)
-      active[k] = sys.b[3 * i + k] != 0.0 || sys.x[3 * i + k] != 0.0;
+  const std::array<bool, 3> active = sys.active;
   double cpu = 0.0, sum_x = 0.0;
   long iterations = 0;
   std::vector<double> bk(n), xk(n);

@@ -81,8 +81,8 @@ void BicgstabSolver::run(const CsrMatrix &a, const double *diag, std::span<const
     halo_.exchange(std::span<double>(x_), NC);
   }
   for (auto *w : {&r_, &rhat_, &p_, &v_, &t_})
-    w->assign(nn, 0.0);
-  y_.assign(nall, 0.0);
+    w->resize(nn); // every entry is written before it is read (p_, v_: first iteration)
+  y_.resize(nall);
   const Position *rp = p.row_ptr().data();
   const Index *cols = p.local_cols().data();
   const double *vals = a.values().data();
@@ -93,27 +93,34 @@ void BicgstabSolver::run(const CsrMatrix &a, const double *diag, std::span<const
     for (int k = 0; k < NC; ++k)
       xsum[k] += xs[NC * i + k];
   detail::sum_over_ranks(p, xsum, NC, "BicgstabSolver");
+  double xbars[NC];
+  for (int k = 0; k < NC; ++k)
+    xbars[k] = xsum[k] / static_cast<double>(p.n_global_rows());
   double sums[4 * NC] = {}; // per component: Σ|Ax − Ax̄|, Σ|b − Ax̄|, Σ|b − Ax|, (r, r)
   for (std::size_t i = 0; i < n; ++i) {
-    double ax[NC] = {}, rs[NC] = {};
-    for (auto m = rp[i]; m < rp[i + 1]; ++m) {
-      if (m == p.diag_pos(static_cast<Index>(i)))
-        continue;
-      for (int k = 0; k < NC; ++k) {
+    double ax[NC] = {}, off = 0.0;
+    const auto dp = static_cast<Position>(p.diag_pos(static_cast<Index>(i)));
+    for (auto m = rp[i]; m < dp; ++m) {
+      off += vals[m];
+      for (int k = 0; k < NC; ++k)
         ax[k] += vals[m] * xs[NC * static_cast<std::size_t>(cols[m]) + k];
-        rs[k] += vals[m];
-      }
+    }
+    for (int k = 0; k < NC; ++k)
+      ax[k] += diag[NC * i + k] * xs[NC * i + k];
+    for (auto m = dp + 1; m < rp[i + 1]; ++m) {
+      off += vals[m];
+      for (int k = 0; k < NC; ++k)
+        ax[k] += vals[m] * xs[NC * static_cast<std::size_t>(cols[m]) + k];
     }
     for (int k = 0; k < NC; ++k) {
       const std::size_t ik = NC * i + k;
-      const double xbar = xsum[k] / static_cast<double>(p.n_global_rows());
-      ax[k] += diag[ik] * xs[ik];
-      rs[k] += diag[ik];
+      const double rs = off + diag[ik]; // row sum: A x̄ = x̄ · row sum
+      const double xbar = xbars[k];
       const double r = bd[ik] - ax[k];
       r_[ik] = r;
       rhat_[ik] = r;
-      sums[4 * k] += std::abs(ax[k] - xbar * rs[k]);
-      sums[4 * k + 1] += std::abs(bd[ik] - xbar * rs[k]);
+      sums[4 * k] += std::abs(ax[k] - xbar * rs);
+      sums[4 * k + 1] += std::abs(bd[ik] - xbar * rs);
       sums[4 * k + 2] += std::abs(r);
       sums[4 * k + 3] += r * r;
     }
@@ -171,12 +178,16 @@ void BicgstabSolver::run(const CsrMatrix &a, const double *diag, std::span<const
   int it = 0;
   while (any && it < o.max_iter) {
     ++it;
-    // p = r + β (p − ω v); β = 0 after a (re)start.
-    for (std::size_t i = 0; i < n; ++i)
-      for (int k = 0; k < NC; ++k) {
-        const std::size_t ik = NC * i + k;
-        p_[ik] = r_[ik] + beta[k] * (p_[ik] - omega[k] * v_[ik]);
-      }
+    // p = r + β (p − ω v); β = 0 after a (re)start (p = r in the first iteration, where p and
+    // v hold no values yet).
+    if (it == 1)
+      std::copy(r_.begin(), r_.end(), p_.begin());
+    else
+      for (std::size_t i = 0; i < n; ++i)
+        for (int k = 0; k < NC; ++k) {
+          const std::size_t ik = NC * i + k;
+          p_[ik] = r_[ik] + beta[k] * (p_[ik] - omega[k] * v_[ik]);
+        }
     precond_.apply(a, p_.data(), y_.data());
     halo_.exchange(std::span<double>(y_), NC);
     double rv[NC] = {};
@@ -357,15 +368,47 @@ BicgstabSolver::solve_components(const CsrMatrix &a, std::span<const double> dia
   }
   std::array<SolveReport, 3> rep;
   const bool fresh = needs_factor(a, o, true);
+  // The active components gathered into nc consecutive values per row (a 2-D momentum
+  // equation iterates two, not three).
+  std::size_t comp[3];
+  std::size_t nc = 0;
   for (std::size_t k = 0; k < 3; ++k) {
     rep[k].field = std::string(field) + "xyz"[k];
     rep[k].method = o.solver + "+" + o.preconditioner;
     rep[k].matrix_updated = active[k];
     rep[k].converged = !active[k];
     rep[k].reason = active[k] ? "" : "component not solved";
+    if (active[k])
+      comp[nc++] = k;
   }
-  const bool act[3] = {active[0], active[1], active[2]};
-  run<3>(a, diag.data(), b, x, act, o, rep.data(), fresh);
+  if (nc == 0)
+    return rep;
+  const std::size_t nh = static_cast<std::size_t>(pattern_->n_halo());
+  diag_c_.resize(nc * n);
+  b_c_.resize(nc * n);
+  x_c_.resize(nc * (n + nh));
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = 0; j < nc; ++j) {
+      diag_c_[nc * i + j] = diag[3 * i + comp[j]];
+      b_c_[nc * i + j] = b[3 * i + comp[j]];
+      x_c_[nc * i + j] = x[3 * i + comp[j]];
+    }
+  SolveReport rc[3];
+  for (std::size_t j = 0; j < nc; ++j)
+    rc[j] = rep[comp[j]];
+  const bool all[3] = {true, true, true};
+  const std::span<double> xc(x_c_);
+  if (nc == 1)
+    run<1>(a, diag_c_.data(), b_c_, xc, all, o, rc, fresh);
+  else if (nc == 2)
+    run<2>(a, diag_c_.data(), b_c_, xc, all, o, rc, fresh);
+  else
+    run<3>(a, diag_c_.data(), b_c_, xc, all, o, rc, fresh);
+  for (std::size_t j = 0; j < nc; ++j) {
+    rep[comp[j]] = rc[j];
+    for (std::size_t i = 0; i < n; ++i)
+      x[3 * i + comp[j]] = x_c_[nc * i + j];
+  }
   return rep;
 }
 

@@ -63,6 +63,7 @@ private:
   bool last_was_components_ = false;
   bool matrix_changed_ = true;                       ///< the last needs_factor() saw a new matrix
   std::vector<double> diag1_;                        ///< solve(): the diagonal of a
+  std::vector<double> diag_c_, b_c_, x_c_;           ///< solve_components: the active components
   std::vector<double> x_, r_, rhat_, p_, v_, y_, t_; ///< nc values per row (x_, y_: + halo)
 };
 

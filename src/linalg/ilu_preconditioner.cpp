@@ -96,8 +96,8 @@ void IluPreconditioner::factor_ilu0(const CsrMatrix &a, const double *diag) {
 
 void IluPreconditioner::factor(const CsrMatrix &a, std::span<const double> diag, int nc, Kind kind,
                                std::span<const bool> active, const std::string &field) {
-  if (nc != 1 && nc != 3)
-    throw RunError("IluPreconditioner: 1 or 3 components");
+  if (nc < 1 || nc > 3)
+    throw RunError("IluPreconditioner: 1 to 3 components");
   const auto n = static_cast<std::size_t>(a.n_rows());
   if (diag.size() < static_cast<std::size_t>(nc) * n)
     throw RunError("IluPreconditioner: diagonal too short");
@@ -114,6 +114,8 @@ void IluPreconditioner::factor(const CsrMatrix &a, std::span<const double> diag,
     inv_diag_.resize(static_cast<std::size_t>(nc) * n);
     if (nc == 1)
       factor_dilu<1>(a, diag.data());
+    else if (nc == 2)
+      factor_dilu<2>(a, diag.data());
     else
       factor_dilu<3>(a, diag.data());
     nc_ = nc;
@@ -124,16 +126,20 @@ void IluPreconditioner::factor(const CsrMatrix &a, std::span<const double> diag,
     factor_ilu0(a, diag.data());
   } else {
     // One factor for all components, on their common (or mean active) diagonal.
+    const auto ncu = static_cast<std::size_t>(nc);
     std::vector<double> common(n);
     for (std::size_t i = 0; i < n; ++i) {
-      const double *d = diag.data() + 3 * i;
-      if (d[0] == d[1] && d[1] == d[2]) {
+      const double *d = diag.data() + ncu * i;
+      bool equal = true;
+      for (std::size_t k = 1; k < ncu; ++k)
+        equal = equal && d[k] == d[0];
+      if (equal) {
         common[i] = d[0];
         continue;
       }
       double s = 0.0;
       int m = 0;
-      for (std::size_t k = 0; k < 3; ++k)
+      for (std::size_t k = 0; k < ncu; ++k)
         if (active.empty() || active[k])
           s += d[k], ++m;
       common[i] = m > 0 ? s / m : d[0];
@@ -226,10 +232,14 @@ void IluPreconditioner::apply(const CsrMatrix &a, const double *r, double *z) co
   if (kind_ == Kind::dilu) {
     if (nc_ == 1)
       apply_dilu<1>(a, r, z);
+    else if (nc_ == 2)
+      apply_dilu<2>(a, r, z);
     else
       apply_dilu<3>(a, r, z);
   } else if (nc_ == 1) {
     apply_ilu0<1>(r, z);
+  } else if (nc_ == 2) {
+    apply_ilu0<2>(r, z);
   } else {
     apply_ilu0<3>(r, z);
   }

@@ -10,7 +10,7 @@
 namespace vtank::linalg {
 
 /// M ≈ A from the owned block of A (halo columns dropped: block Jacobi across ranks), applied to
-/// one or three interleaved components (row i component k at [nc i + k]).
+/// one to three interleaved components (row i component k at [nc i + k]).
 ///
 /// - ILU(0): the LU factors of A restricted to A's sparsity pattern (Saad 2003, "Iterative
 ///   Methods for Sparse Linear Systems", Alg. 10.4, IKJ variant); the factor is a copy of the
@@ -30,8 +30,9 @@ public:
   enum class Kind { ilu0, dilu };
 
   /// Builds M from the off-diagonal entries of `a` and the diagonal `diag` (nc values per owned
-  /// row; a's own diagonal entries are not read); active[k] false: component k is not needed
-  /// (nc = 3 only). Throws RunError naming `field` on a zero or non-finite pivot.
+  /// row; a's own diagonal entries are not read); active[k] false: component k does not enter
+  /// ILU(0)'s common diagonal (empty: all do). Throws RunError naming `field` on a zero or
+  /// non-finite pivot.
   void factor(const CsrMatrix &a, std::span<const double> diag, int nc, Kind kind,
               std::span<const bool> active, const std::string &field);
   /// z = M⁻¹ r for nc interleaved components (owned rows; z may not alias r). `a` must be the

@@ -447,7 +447,7 @@ LinearSolver::solve_components(CsrMatrix &a, std::span<const double> diag,
   if (b.size() < 3 * n || x.size() < 3 * n || diag.size() < 3 * n)
     throw RunError("LinearSolver::solve_components: vector size mismatch");
   if (const auto path = dump_path_for_this_call(); !path.empty())
-    write_system(path, a, diag, b, x); // VTANK_LINALG_DUMP=PATH:N (system_dump.hpp)
+    write_system(path, a, diag, b, x, active); // VTANK_LINALG_DUMP=PATH:N (system_dump.hpp)
   if (options_.solver == "symgs")
     return impl_->smoother.solve_components(a, diag, b, x, active, options_, field);
   if (options_.uses_own_bicgstab())

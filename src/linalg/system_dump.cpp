@@ -10,7 +10,7 @@
 namespace vtank::linalg {
 namespace {
 
-constexpr char magic[16] = "vtank-system-1";
+constexpr char magic[16] = "vtank-system-2";
 
 template <class T> void put(std::ofstream &out, std::span<const T> v) {
   const auto n = static_cast<std::int64_t>(v.size());
@@ -34,7 +34,8 @@ template <class T> std::vector<T> get(std::ifstream &in, const std::string &path
 } // namespace
 
 void write_system(const std::string &path, const CsrMatrix &a, std::span<const double> diag,
-                  std::span<const double> b, std::span<const double> x) {
+                  std::span<const double> b, std::span<const double> x,
+                  std::array<bool, 3> active) {
   const auto &p = a.pattern();
   if (p.is_distributed() || p.n_halo() > 0)
     throw RunError("write_system: serial matrices only");
@@ -47,6 +48,8 @@ void write_system(const std::string &path, const CsrMatrix &a, std::span<const d
   put(out, diag.first(n3));
   put(out, b.first(n3));
   put(out, x.first(n3));
+  const std::int32_t flags[3] = {active[0], active[1], active[2]};
+  put(out, std::span<const std::int32_t>(flags, 3));
   if (!out)
     throw RunError("write_system: cannot write " + path);
 }
@@ -64,6 +67,11 @@ DumpedSystem read_system(const std::string &path) {
   s.diag = get<double>(in, path);
   s.b = get<double>(in, path);
   s.x = get<double>(in, path);
+  const auto flags = get<std::int32_t>(in, path);
+  if (flags.size() != 3)
+    throw RunError("read_system: " + path + ": no component flags");
+  for (std::size_t k = 0; k < 3; ++k)
+    s.active[k] = flags[k] != 0;
   const auto n = static_cast<Index>(rp.empty() ? 0 : rp.size() - 1);
   if (rp.empty() || cols.size() != vals.size() || s.diag.size() != 3 * rp.size() - 3 ||
       s.b.size() != s.diag.size() || s.x.size() != s.diag.size())

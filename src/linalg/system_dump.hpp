@@ -3,6 +3,7 @@
 /// guess) for offline solver benchmarks (bench/flow/linear_solver_bench.cpp "file" mode).
 #include "vtank/linalg/csr_matrix.hpp"
 
+#include <array>
 #include <memory>
 #include <span>
 #include <string>
@@ -15,12 +16,14 @@ struct DumpedSystem {
   std::shared_ptr<const CsrPattern> pattern;
   std::unique_ptr<CsrMatrix> a;
   std::vector<double> diag, b, x;
+  std::array<bool, 3> active{}; ///< the components the run solved
 };
 
-/// Writes the owned rows of `a` (row offsets, local columns, values) and diag/b/x (3 per row) to
-/// `path` (format "vtank-system-1"). Serial patterns only (RunError otherwise, or on I/O failure).
+/// Writes the owned rows of `a` (row offsets, local columns, values), diag/b/x (3 per row) and
+/// the active components to `path` (format "vtank-system-2"). Serial patterns only (RunError
+/// otherwise, or on I/O failure).
 void write_system(const std::string &path, const CsrMatrix &a, std::span<const double> diag,
-                  std::span<const double> b, std::span<const double> x);
+                  std::span<const double> b, std::span<const double> x, std::array<bool, 3> active);
 /// Reads a file of write_system(); the pattern is rebuilt from the couplings i < j, so the CSR
 /// layout (sorted columns) and the values are those written. RunError on a malformed file.
 DumpedSystem read_system(const std::string &path);
