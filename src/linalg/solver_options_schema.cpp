@@ -52,6 +52,15 @@ const config::Schema<SolverOptions> &solver_options_schema() {
       if (o.min_iter > o.max_iter) {
         table.fail("min_iter", "must not exceed max_iter");
       }
+      // symgs takes no preconditioner, amg only its own: an explicit other one would be
+      // silently ignored (the schema default, boomeramg, is not an explicit choice).
+      if (table.contains("preconditioner") &&
+          ((o.solver == "symgs" && o.preconditioner != "none") ||
+           (o.solver == "amg" && o.preconditioner != "none" && o.preconditioner != "amg"))) {
+        table.fail("preconditioner", "solver = " + o.solver + " takes no preconditioner ('" +
+                                         o.preconditioner +
+                                         "' would be ignored); remove the key or set \"none\"");
+      }
     });
     return s;
   }();

@@ -42,6 +42,24 @@ TEST(SolverOptionsSchema, BadValuesNameFileLineAndKey) {
             "case.toml:2: solvers.p.max_iter: value 0 is out of range, must be >= 1");
 }
 
+TEST(SolverOptionsSchema, SmootherWithAnExplicitPreconditionerIsAnError) {
+  EXPECT_EQ(error_of("[solvers.p]\nsolver = \"symgs\"\npreconditioner = \"ilu\"\n"),
+            "case.toml:3: solvers.p.preconditioner: solver = symgs takes no preconditioner ('ilu' "
+            "would be ignored); remove the key or set \"none\"");
+  EXPECT_EQ(error_of("[solvers.p]\nsolver = \"amg\"\npreconditioner = \"boomeramg\"\n"),
+            "case.toml:3: solvers.p.preconditioner: solver = amg takes no preconditioner "
+            "('boomeramg' would be ignored); remove the key or set \"none\"");
+  // The schema default (boomeramg) and an explicit "none" are fine.
+  for (const char *text : {"[solvers.U]\nsolver = \"symgs\"\n",
+                           "[solvers.U]\nsolver = \"symgs\"\npreconditioner = \"none\"\n",
+                           "[solvers.p]\nsolver = \"amg\"\npreconditioner = \"amg\"\n"}) {
+    const auto doc = config::Document::parse_string(text, "case.toml");
+    const auto &solvers = doc.root().table("solvers");
+    const auto name = solvers.contains("U") ? "U" : "p";
+    EXPECT_NO_THROW(solver_options_schema().parse(solvers.table(name))) << text;
+  }
+}
+
 TEST(SolverOptionsSchema, SmootherAndPreconditionerReuse) {
   const auto doc = config::Document::parse_string(
       "[solvers.U]\nsolver = \"symgs\"\nn_sweeps = 2\n[solvers.p]\nreuse_preconditioner = 4\n",
