@@ -37,7 +37,8 @@ struct SolveReport {
 /// solves of matrices on the same pattern. Serial: the PETSc matrix wraps the CsrMatrix's own
 /// arrays (no copy); distributed: the values are copied. The preconditioner is rebuilt when the
 /// values differ from the last solve's (every N-th change with reuse_preconditioner = N).
-/// solver = "symgs" runs SmoothSolver on the CsrMatrix instead (no PETSc). Collective over the
+/// solver = "symgs" runs SmoothSolver, "amg" / cg + amg AmgSolver, bicgstab + ilu / dilu
+/// BicgstabSolver on the CsrMatrix instead (no PETSc). Collective over the
 /// pattern's communicator. A CsrMatrix must outlive its solves only, not the solver.
 class LinearSolver {
 public:
@@ -56,9 +57,10 @@ public:
   /// The components k with active[k] of a vector equation sharing the off-diagonal entries of
   /// `a`: A_k x_k = b_k with the diagonal diag[3i + k]; b, x, diag hold 3 values per owned row
   /// (row i component k at [3i + k], as a std::vector<Vec3>). symgs sweeps all components in one
-  /// pass over the matrix (SmoothSolver::solve_components; bit-identical to separate solves);
-  /// other solvers write each diagonal into `a` and solve the components one after the other
-  /// (a then holds the last active component's diagonal). report[k].field = field + "xyz"[k].
+  /// pass over the matrix (SmoothSolver::solve_components; bit-identical to separate solves),
+  /// bicgstab + ilu / dilu iterates them together (BicgstabSolver::solve_components, `a` not
+  /// modified); the PETSc solvers write each diagonal into `a` and solve the components one
+  /// after the other (a then holds the last active component's diagonal). report[k].field = field + "xyz"[k].
   /// symgs: an x with 3 (n_rows + n_halo) values (owned then halo rows) is swept in place.
   std::array<SolveReport, 3> solve_components(CsrMatrix &a, std::span<const double> diag,
                                               std::span<const double> b, std::span<double> x,
