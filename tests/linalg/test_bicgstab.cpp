@@ -2,8 +2,9 @@
 // convergence on a non-symmetric convection–diffusion matrix to the LU solution, exactness of
 // both factorisations on a tridiagonal matrix (one iteration), the DILU diagonal where it is
 // known in closed form, DILU = ILU(0) on a triangle-free pattern (and not otherwise), the
-// stopping rules (tolerance, rel_tol, min_iter, max_iter), a zero right side, zero pivots,
-// matrix reuse, and solve_components = three separate solves bit for bit. No PETSc.
+// stopping rules (tolerance, rel_tol, min_iter, max_iter), a zero right side, zero pivots, an
+// exact Krylov breakdown, matrix reuse, and solve_components = three separate solves bit for
+// bit. No PETSc.
 #include "vtank/core/error.hpp"
 #include "vtank/linalg/ilu_preconditioner.hpp"
 #include "vtank/linalg/linear_solver.hpp"
@@ -184,6 +185,37 @@ TEST_P(Bicgstab, ZeroPivotIsARunErrorNamingTheField) {
               std::string::npos)
         << e.what();
   }
+}
+
+TEST_P(Bicgstab, BreakdownIsReportedNotThrown) {
+  // A 2×2 grid (a 4-cycle: ILU(0) = DILU, not exact) with dyadic entries, and b chosen so that
+  // (r̂, A M⁻¹ r̂) = 0 exactly for r̂ = r0 = b (found by an exact rational search): the first
+  // step breaks down, and a restart with r̂ = r would repeat it, so the solve ends unconverged
+  // with reason "breakdown", x untouched and finite.
+  const std::vector<Index> o{0, 0, 1, 2}, nb{1, 2, 3, 3};
+  const auto p = std::make_shared<CsrPattern>(4, o, nb);
+  CsrMatrix a(p);
+  a.set_zero();
+  a.add_face(0, -1.0, 2.0); // a01, a10
+  a.add_face(1, 2.0, 0.5);  // a02, a20
+  a.add_face(2, -1.0, 2.0); // a13, a31
+  a.add_face(3, 2.0, 1.0);  // a23, a32
+  const double d[4] = {2.0, 1.0, 1.0, 2.0};
+  for (Index i = 0; i < 4; ++i)
+    a.add_diag(i, d[i]);
+  const std::vector<double> b{-2.0, -1.0, 0.0, 1.0};
+  std::vector<double> x(4, 0.0);
+  SolveReport rep;
+  ASSERT_NO_THROW(rep = LinearSolver(options(GetParam(), 1e-12)).solve(a, b, x, "T"));
+  EXPECT_FALSE(rep.converged);
+  EXPECT_EQ(rep.reason, "breakdown");
+  EXPECT_EQ(rep.iterations, 1);
+  EXPECT_EQ(x, std::vector<double>(4, 0.0));
+  EXPECT_NEAR(rep.final_residual, rep.initial_residual, 1e-15);
+  // The same matrix with another right side is solved (no breakdown there): the matrix is fine.
+  const std::vector<double> b2{1.0, 0.0, 0.0, 0.0};
+  std::vector<double> x2(4, 0.0);
+  EXPECT_TRUE(LinearSolver(options(GetParam(), 1e-12)).solve(a, b2, x2, "T").converged);
 }
 
 TEST_P(Bicgstab, SameMatrixKeepsTheFactorAChangedOneIsSeen) {
