@@ -7,7 +7,9 @@
 #        steady  simpleFoam laminar cavity 129², Re 100/400/1000: iterations, wall and CPU time to
 #                convergence (initial residuals of p and U < 1e-6), centreline RMS vs Ghia;
 #                simpleFoam at each U relaxation (and p relTol) of FOAM_RELAX_U (below),
-#                vtank with the case file and like for like (U 0.9, simpleFoam's p relTol)
+#                vtank with the case file and like for like (U 0.9, simpleFoam's p relTol);
+#                then (STEADY_ITER_ERROR=1, the default) each code's iteration error at its stop
+#                against its own tight solution, and vtank's time to simpleFoam's error
 #        dfg     simpleFoam laminar DFG 2D-1 (Re 20) on vtank's dfg_cylinder_2d levels 1-3
 #                (DFG_LEVELS), exported by flow_mesh_export: C_D, C_L, Δp vs Schäfer & Turek
 #        pitz2d  simpleFoam laminar on the 2-D pitzDaily tutorial mesh (nu 1e-3): iterations and
@@ -134,6 +136,37 @@ steady_ratios() {
   return 0
 }
 
+# steady_iteration_error RE NU VTANK_OUT: equal solution error. Each code's iteration error at
+# its stopping point = max |difference| of the centreline profiles (u on x = 0.5, v on y = 0.5,
+# over the lid speed) against its own solution converged to 1e-11 (simpleFoam, linear solvers to
+# 1e-15) / 1e-10 (vtank, linear solvers to 1e-12); then vtank's CPU time to simpleFoam's fastest
+# variant's error E: the loosest solver.tolerance of VTANK_ERR_TOLS whose error is <= E.
+steady_iteration_error() {
+  local re=$1 nu=$2 o=$3 t="${FOAM_BEST}_tight" ef ev tol line
+  rm -rf "$t"; mkdir -p "$t"; cp -r "$FOAM_BEST/system" "$FOAM_BEST/constant" "$FOAM_BEST/0" "$t/"
+  sed -i -E 's/residualControl \{ p [^;]+; U [^;]+; \}/residualControl { p 1e-11; U 1e-11; }/; s/tolerance [0-9.e-]+;/tolerance 1e-15;/g' "$t/system/fvSolution"
+  run simpleFoam -case "$t" > "$t/log.simpleFoam"
+  run postProcess -case "$t" -func writeCellCentres -latestTime > "$t/log.postProcess"
+  ef=$(python3 "$HERE/iteration_error.py" foam "$FOAM_BEST" "$t")
+  say "openfoam fastest (U relaxed ${FOAM_BEST##*_u}) Re $re iteration error at its stop: $ef (tight: $(grep -oP 'converged in \K[0-9]+' "$t/log.simpleFoam" || echo not-converged) iterations)"
+  local common=(--set "fluid.nu=$nu" --set solvers.p.tolerance=1e-12 --set solvers.U.tolerance=1e-12 --set solver.max_iterations=20000)
+  vtank_run "${o}_tight" -- "$CASES/cavity_simple_129.toml" "${common[@]}" --set solver.tolerance=1e-10 > /dev/null
+  ev=$(python3 "$HERE/iteration_error.py" vtank "$o" "${o}_tight")
+  say "vtank cfd cavity 129^2 Re $re iteration error at its stop (case file): $ev"
+  local target=${ef#max_err=}; target=${target%% *}
+  for tol in ${VTANK_ERR_TOLS:-1e-6 3e-7 1e-7 3e-8 1e-8}; do
+    line=$(vtank_run "${o}_tol$tol" -- "$CASES/cavity_simple_129.toml" "${common[@]}" --set "solver.tolerance=$tol")
+    ev=$(python3 "$HERE/iteration_error.py" vtank "${o}_tol$tol" "${o}_tight")
+    local e=${ev#max_err=}; e=${e%% *}
+    if (( $(python3 -c "print(int($e <= $target))") )); then
+      say "vtank cfd cavity 129^2 Re $re to simpleFoam's iteration error ($target): tolerance $tol $line $ev"
+      T[cavity${re}_err]="$FOAM_BEST_CPU $(field "$line" cpu_s) $(echo "$FOAM_BEST_CPU / $(field "$line" cpu_s)" | bc -l | cut -c1-5) $target"
+      return 0
+    fi
+  done
+  say "vtank cfd cavity 129^2 Re $re: simpleFoam's iteration error ($target) not reached by tolerances ${VTANK_ERR_TOLS:-1e-6 3e-7 1e-7 3e-8 1e-8}"
+}
+
 part_steady() {
   for re in 100 400 1000; do
     local c="$WORK/simple129_re$re"
@@ -154,6 +187,7 @@ part_steady() {
       v9=$(vtank_run "${o}_u0.9" -- "$CASES/cavity_simple_129.toml" --set "fluid.nu=$nu" --set solver.relax_u=0.9 --set solvers.p.rel_tol=0.05 --set 'solvers.U.solver="symgs"' --set 'solvers.U.preconditioner="none"' --set "solver.max_iterations=${VTANK_MAX_ITERATIONS:-20000}")
       say "vtank cfd cavity 129^2 Re $re (U relaxed 0.9 by symgs, p rel_tol 0.05): $v9"
       steady_ratios "cavity$re" "$v" "$v9"
+      [[ ${STEADY_ITER_ERROR:-1} == 1 && -n $FOAM_BEST ]] && steady_iteration_error "$re" "$nu" "$o"
     fi
   done
   have_vtank_cfd || say "vtank cfd steady cavity: not available in $BUILD"
@@ -243,6 +277,16 @@ if [[ -n ${T[cavity100_best]:-}${T[cavity400_best]:-}${T[cavity1000_best]:-}${T[
     read -r fb vb rb ab <<< "${T[${k}_best]}"
     read -r f9 v9 r9 <<< "${T[${k}_09]:-- - -}"
     say "| $k | $fb ($ab) | $vb | $rb | $f9 | $v9 | $r9 |"
+  done
+fi
+if [[ -n ${T[cavity100_err]:-}${T[cavity400_err]:-}${T[cavity1000_err]:-} ]]; then
+  say ""
+  say "| to simpleFoam's iteration error, CPU s | simpleFoam fastest | vtank | ratio | error (max centreline, lid speed 1) |"
+  say "|---|---|---|---|---|"
+  for k in cavity100 cavity400 cavity1000; do
+    [[ -n ${T[${k}_err]:-} ]] || continue
+    read -r fe ve re_ ee <<< "${T[${k}_err]}"
+    say "| $k | $fe | $ve | $re_ | $ee |"
   done
 fi
 

@@ -91,12 +91,13 @@ void IncompressibleSolver::Impl::predict_flux(bool simplec) {
     }
   }
   // SIMPLEC (Van Doormaal & Raithby 1984): the pressure equation and the velocity correction
-  // use r̃ = V/(A − ΣH) (bounded below by 5 % of A where outflow through fixed-value faces makes
-  // A − ΣH small). The predicted flux gets (r̃_f − r_f)(∇p°)_f·S, with the same face gradient as
-  // the pressure equation, so that the converged flux, and hence u and p, are SIMPLE's.
+  // use r̃ = V/(A − ΣH) (bounded below by simplec_floor A, default 5 %, where outflow through
+  // fixed-value faces makes A − ΣH small). The predicted flux gets (r̃_f − r_f)(∇p°)_f·S, with the
+  // same face gradient as the pressure equation, so that the converged flux, and hence u and p, are
+  // SIMPLE's.
   if (simplec) {
     for (std::size_t c = 0; c < nc; ++c) {
-      const double den = std::max(a_diag[c] + b_work[c], 0.05 * a_diag[c]);
+      const double den = std::max(a_diag[c] + b_work[c], settings.simplec_floor * a_diag[c]);
       const double rt = m.cell_volume(static_cast<Index>(c)) / den;
       hbya[c] += (rt - rau[c]) * grad_p[c];
       rau[c] = rt; // from here on rau is r̃ (the correctors and simplec_face_shift use it)

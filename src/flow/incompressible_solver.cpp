@@ -33,6 +33,8 @@ SolverSettings checked(SolverSettings s) {
     fail("relax_u", "velocity relaxation must be in (0, 1]");
   if (!(s.relax_p > 0.0 && s.relax_p <= 1.0))
     fail("relax_p", "pressure relaxation must be in (0, 1]");
+  if (!(s.simplec_floor > 0.0 && s.simplec_floor <= 1.0))
+    fail("simplec_floor", "SIMPLEC bound must be in (0, 1]");
   if (s.time_scheme != "euler" && s.time_scheme != "bdf2")
     fail("time_scheme", "unknown time scheme '" + s.time_scheme + "' (valid: euler, bdf2)");
   if (s.algorithm == Algorithm::piso)

@@ -50,6 +50,13 @@ struct SolverSettings {
   /// Skewness correction of the interpolated H/A on faces whose centre is off the line between
   /// the cell centres (docs/flow-methods.md §2).
   bool skewness_correction = true;
+  /// SIMPLEC: lower bound of A − Σ_N a_N as a fraction of A in r̃ = V/(A − Σ_N a_N) (cells where
+  /// outflow through fixed-value faces makes it small). With a deferred-correction (upwind)
+  /// momentum matrix A − Σ_N a_N ≈ (1 − α_u) A, so for α_u > 1 − simplec_floor the bound holds
+  /// everywhere and over-corrects p by simplec_floor/(1 − α_u): 0.05 at α_u 0.98 (2.5×) makes the
+  /// cavity diverge, 0.033 (1.67×, as 0.05 at 0.97) converges in fewer iterations than 0.97
+  /// (docs/flow-performance.md, fifth round). The converged solution does not depend on it.
+  double simplec_floor = 0.05;
 };
 
 /// Normalised initial residuals of one step / iteration (OpenFOAM-style, see SolverOptions) and

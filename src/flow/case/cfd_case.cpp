@@ -202,6 +202,7 @@ SolverSettings RunSettings::solver_settings() const {
   s.outer_tolerance = outer_tolerance;
   s.relax_u = relax_u;
   s.relax_p = relax_p;
+  s.simplec_floor = simplec_floor;
   s.convection = convection;
   s.gradient = gradient;
   s.laplacian = laplacian;

@@ -76,6 +76,7 @@ struct RunSettings {
   double dt = 0.0, max_courant = 0.0, max_dt = 0.0;
   int n_outer = 1, n_correctors = 2, n_nonorth_correctors = 0;
   double outer_tolerance = 0.0, relax_u = 0.0, relax_p = 0.0;
+  double simplec_floor = 0.05; ///< SolverSettings::simplec_floor
   std::string convection, gradient, laplacian;
   std::vector<double> reference_point;
   double reference_pressure = 0.0;

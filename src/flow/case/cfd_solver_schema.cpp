@@ -72,6 +72,11 @@ config::Schema<RunSettings> solver_schema() {
       .range(0.01, 1.0)
       .defaults(d.relax_p)
       .doc("pressure under-relaxation (simple)");
+  s.number("simplec_floor", &R::simplec_floor)
+      .range(1e-6, 1.0)
+      .defaults(d.simplec_floor)
+      .doc("simplec: lower bound of A - sum(a_N) as a fraction of A in V/(A - sum(a_N)); above "
+           "u relaxation 1 - simplec_floor it over-corrects p by simplec_floor/(1 - relax_u)");
   s.text("convection", &R::convection)
       .defaults(d.convection)
       .doc("convection scheme of u (`vtank doc cfd` lists them), deferred correction to upwind");
