@@ -63,7 +63,7 @@ print(f"wall_s={s['wall_time_s']:.6g} cpu_s={t('User time') + t('System time'):.
 EOP
 }
 # field VALUE_LINE KEY: the value of KEY=... in a line of key=value pairs
-field() { local v=${1##*$2=}; echo "${v%% *}"; }
+field() { [[ $1 == *"$2="* ]] || return 0; local v=${1##*$2=}; echo "${v%% *}"; } # "" if absent
 run() { nice -n "$NICE" "$@"; }
 timed() { # timed LOG CMD...: stamped log with /usr/bin/time -v appended
   local log=$1; shift
