@@ -53,8 +53,11 @@ const config::Schema<SolverOptions> &solver_options_schema() {
         table.fail("min_iter", "must not exceed max_iter");
       }
       // symgs takes no preconditioner, amg only its own: an explicit other one would be
-      // silently ignored (the schema default, boomeramg, is not an explicit choice).
-      if (table.contains("preconditioner") &&
+      // silently ignored. Explicit = read from the input (a source position): neither the
+      // schema default (boomeramg) nor a default a caller merged in (the flow case's U
+      // defaults) counts.
+      const toml::node *given = table.get("preconditioner");
+      if (given != nullptr && given->source().begin.line > 0 &&
           ((o.solver == "symgs" && o.preconditioner != "none") ||
            (o.solver == "amg" && o.preconditioner != "none" && o.preconditioner != "amg"))) {
         table.fail("preconditioner", "solver = " + o.solver + " takes no preconditioner ('" +

@@ -60,6 +60,19 @@ TEST(SolverOptionsSchema, SmootherWithAnExplicitPreconditionerIsAnError) {
   }
 }
 
+TEST(SolverOptionsSchema, SmootherWithAMergedDefaultPreconditionerIsAccepted) {
+  // A caller that merges its own defaults under the user's keys (as the flow case does for U:
+  // bicgstab + bjacobi_ilu) must not make symgs fail: only keys read from the input count.
+  // (Nodes copied into such a merged table lose their source position, so a user's explicit
+  // preconditioner is not detected through it either; docs/linalg-krylov.md.)
+  const auto doc = config::Document::parse_string("[solvers.U]\nsolver = \"symgs\"\n", "case.toml");
+  const auto user = doc.root().table("solvers").table("U");
+  toml::table merged{{"solver", "bicgstab"}, {"preconditioner", "bjacobi_ilu"}};
+  for (auto &&[key, node] : user.raw())
+    merged.insert_or_assign(key, node);
+  EXPECT_EQ(solver_options_schema().parse(user.wrap(merged, user.key_path())).solver, "symgs");
+}
+
 TEST(SolverOptionsSchema, SmootherAndPreconditionerReuse) {
   const auto doc = config::Document::parse_string(
       "[solvers.U]\nsolver = \"symgs\"\nn_sweeps = 2\n[solvers.p]\nreuse_preconditioner = 4\n",
