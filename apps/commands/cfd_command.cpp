@@ -1,15 +1,19 @@
-// `vtank cfd CASE [--set k=v] [-o DIR] [--check]` (also under mpirun): incompressible flow
-// (docs/flow.md). Mesh → partition → solver → steady iterations or time steps → outputs.
+// `vtank cfd CASE [--set k=v] [-o DIR] [--check] [--restart CHECKPOINT|latest]` (also under
+// mpirun): incompressible flow (docs/flow.md). Mesh → partition → solver → (restart or mapped
+// start) → steady iterations or time steps → outputs and checkpoints.
 #include "commands/commands.hpp"
 
 #if VTANK_HAS_FLOW && VTANK_HAS_IO
 #include "commands/case_input.hpp"
 #include "commands/cfd_outputs.hpp"
+#include "commands/cfd_restart.hpp"
 
 #include "vtank/core/atomic_file.hpp"
 #include "vtank/core/error.hpp"
 #include "vtank/core/log.hpp"
 #include "vtank/flow/case/cfd_case.hpp"
+#include "vtank/flow/restart/mapped_start.hpp"
+#include "vtank/flow/restart/solver_checkpoint.hpp"
 #include "vtank/linalg/petsc_session.hpp"
 #include "vtank/mesh/partition.hpp"
 #include "vtank/par/communicator.hpp"
@@ -30,6 +34,7 @@ struct CfdOptions {
   CaseInput input;
   std::filesystem::path output;
   bool check = false;
+  std::string restart; ///< checkpoint directory, or "latest" (newest in <output>/checkpoints)
 };
 
 std::string resolved_text(const CfdOptions &o, const toml::table &resolved) {
@@ -38,6 +43,9 @@ std::string resolved_text(const CfdOptions &o, const toml::table &resolved) {
        << "# Case file: " << o.input.file.string() << "\n";
   for (const auto &assignment : o.input.overrides) {
     text << "# --set " << assignment << "\n";
+  }
+  if (!o.restart.empty()) {
+    text << "# --restart " << o.restart << "\n";
   }
   text << resolved << "\n";
   return text.str();
@@ -48,7 +56,8 @@ std::string json_vec(const Vec3 &v) {
 }
 
 struct RunStats {
-  int steps = 0;
+  int steps = 0;      ///< steps/iterations in all (a restart continues the count)
+  int first_step = 0; ///< steps/iterations done before this run (restart)
   bool converged = false;
   double wall_s = 0.0;
   flow::StepReport last;
@@ -71,8 +80,12 @@ std::string summary_json(const flow::CfdCase &c, Index global_cells, int ranks,
   j += fmt::format("  \"residual_u\": {:.6g},\n  \"residual_p\": {:.6g},\n  \"continuity\": "
                    "{:.6g},\n",
                    s.last.residual_u, s.last.residual_p, s.last.continuity);
+  const int done = s.steps - s.first_step;
+  if (s.first_step > 0) {
+    j += fmt::format("  \"restarted_from\": {},\n", s.first_step);
+  }
   j += fmt::format("  \"wall_time_s\": {:.6g},\n  \"wall_time_per_step_ms\": {:.6g},\n", s.wall_s,
-                   s.steps > 0 ? 1e3 * s.wall_s / s.steps : 0.0);
+                   done > 0 ? 1e3 * s.wall_s / done : 0.0);
   j += "  \"forces\": {";
   for (std::size_t i = 0; i < out.last_forces().size(); ++i) {
     const auto &f = out.last_forces()[i];
@@ -100,6 +113,20 @@ std::string summary_json(const flow::CfdCase &c, Index global_cells, int ranks,
   return j;
 }
 
+/// TOML text of the case's [mesh] table (file paths absolute) for the checkpoint manifests.
+std::string mesh_table_text(const flow::CfdCase &c, const toml::table &resolved) {
+  toml::table mesh;
+  if (const auto *t = resolved.get_as<toml::table>("mesh")) {
+    mesh = *t;
+  }
+  if (c.mesh.generator == "file") {
+    mesh.insert_or_assign("file", c.mesh.file);
+  }
+  std::ostringstream text;
+  text << toml::table{{"mesh", mesh}} << "\n";
+  return text.str();
+}
+
 bool finite(const flow::StepReport &r) {
   return std::isfinite(r.residual_u) && std::isfinite(r.residual_p) && std::isfinite(r.continuity);
 }
@@ -120,6 +147,10 @@ int run(const CfdOptions &o) {
   auto global = std::make_unique<mesh::PolyMesh>(flow::build_case_mesh(c.mesh));
   const Index global_cells = global->n_cells();
   flow::check_case_against_mesh(c, *global, document.root());
+  if (!o.restart.empty() && !c.initial.map_from.empty()) {
+    throw InputError(SourceLocation{o.input.file.string(), 0, "initial.map_from"},
+                     "--restart continues a run; map_from starts a new one (use one of them)");
+  }
   if (o.check) {
     if (comm.is_root()) {
       log::info("{}: ok ({} cells, {} patches)", o.input.file.string(), global_cells,
@@ -138,14 +169,40 @@ int run(const CfdOptions &o) {
   const fv::FvMesh fv(local);
   flow::IncompressibleSolver solver(fv, c.fluid.kinematic_viscosity(), flow::flow_boundaries(c),
                                     c.run.solver_settings());
-  for (auto &u : solver.velocity().values()) {
-    u = flow::to_vec3(c.initial.velocity);
+  RunStats s;
+  const std::string mesh_table = mesh_table_text(c, resolved);
+  if (!o.restart.empty()) {
+    const std::string from =
+        o.restart == "latest" ? flow::latest_checkpoint(output.string()) : o.restart;
+    const auto info = flow::read_checkpoint_info(from);
+    flow::restore_solver_checkpoint(from, solver);
+    s.first_step = static_cast<int>(info.step);
+    continue_monitor_files(output, from, info, comm);
+    if (comm.is_root()) {
+      log::info("restart from {}: {} {}, t = {:.10g}, next dt = {:.6g}", from,
+                c.is_steady() ? "iteration" : "step", info.step, solver.time(), solver.dt());
+    }
+  } else if (!c.initial.map_from.empty()) {
+    const auto r = flow::map_checkpoint(c.initial.map_from, solver, c.initial.map_time == "source");
+    if (comm.is_root()) {
+      log::info("mapped start from {} ({} cells, step {}, t = {:.10g}) onto {} cells: containing "
+                "cell + least-squares gradient; {} cell centres outside the source mesh took "
+                "their nearest source cell's value (at most {:.3g} m from its centre); start "
+                "t = {:.10g}",
+                c.initial.map_from, r.source_cells, r.source_step, r.source_time, r.target_cells,
+                r.outside, r.max_outside_distance, solver.time());
+    }
+  } else {
+    for (auto &u : solver.velocity().values()) {
+      u = flow::to_vec3(c.initial.velocity);
+    }
+    for (auto &p : solver.pressure().values()) {
+      p = c.initial.pressure;
+    }
+    solver.initialise_fluxes();
   }
-  for (auto &p : solver.pressure().values()) {
-    p = c.initial.pressure;
-  }
-  solver.initialise_fluxes();
-  CfdOutputs out(c, fv, comm, output);
+  s.steps = s.first_step;
+  CfdOutputs out(c, fv, comm, output, !o.restart.empty());
   if (!c.output.write_fields) {
     // Nothing point-based is needed after this (probes and line samples are located, no field
     // output): free the point coordinates and face-point lists (≈ 90 B per hexahedral cell).
@@ -156,7 +213,13 @@ int run(const CfdOptions &o) {
               o.input.file.string(), global_cells, comm.size(), solver.nu(), c.run.algorithm,
               output.string());
   }
-  RunStats s;
+  int last_checkpoint = -1;
+  const auto checkpoint = [&] {
+    flow::write_solver_checkpoint(flow::checkpoint_path(output.string(), s.steps), solver,
+                                  mesh_table);
+    flow::prune_checkpoints(output.string(), 2, comm.is_root());
+    last_checkpoint = s.steps;
+  };
   const auto start = std::chrono::steady_clock::now();
   const double end = c.run.end_time * (1.0 - 1e-9);
   while (c.is_steady() ? s.steps < c.run.max_iterations : solver.time() < end) {
@@ -172,6 +235,9 @@ int run(const CfdOptions &o) {
                 c.is_steady() ? "iteration" : "step", s.steps, solver.time(), s.last.residual_u,
                 s.last.residual_p, s.last.continuity, s.last.max_courant);
     }
+    if (c.output.checkpoint_every > 0 && s.steps % c.output.checkpoint_every == 0) {
+      checkpoint();
+    }
     if (c.is_steady() && s.last.residual_u < c.run.tolerance &&
         s.last.residual_p < c.run.tolerance) {
       s.converged = true;
@@ -180,14 +246,18 @@ int run(const CfdOptions &o) {
   }
   s.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   out.finish(solver, s.steps);
+  if (c.output.checkpoint_at_end && last_checkpoint != s.steps) {
+    checkpoint();
+  }
   if (comm.is_root()) {
     write_file_atomically(output / "summary.json",
                           summary_json(c, global_cells, comm.size(), solver, s, out));
-    log::info(
-        "{} {} {} in {:.2f} s ({:.3g} ms each){}; outputs in {}",
-        c.is_steady() ? "steady" : "transient", s.steps, c.is_steady() ? "iterations" : "steps",
-        s.wall_s, s.steps > 0 ? 1e3 * s.wall_s / s.steps : 0.0,
-        c.is_steady() ? (s.converged ? ", converged" : ", NOT converged") : "", output.string());
+    log::info("{} {} {} in {:.2f} s ({:.3g} ms each){}; outputs in {}",
+              c.is_steady() ? "steady" : "transient", s.steps - s.first_step,
+              c.is_steady() ? "iterations" : "steps", s.wall_s,
+              s.steps > s.first_step ? 1e3 * s.wall_s / (s.steps - s.first_step) : 0.0,
+              c.is_steady() ? (s.converged ? ", converged" : ", NOT converged") : "",
+              output.string());
   }
   return 0;
 }
@@ -203,6 +273,9 @@ void add_cfd_command(CLI::App &app, Action &action) {
   command->add_option("-o,--output", options->output,
                       "Output folder (default: <case folder>/output)");
   command->add_flag("--check", options->check, "Validate the case and its mesh without running it");
+  command->add_option("--restart", options->restart,
+                      "Continue from a checkpoint directory (<output>/checkpoints/step_N), or "
+                      "'latest' for the newest in the output folder");
   command->callback([options, &action] { action = [options] { return run(*options); }; });
 }
 

@@ -51,13 +51,14 @@ std::span<const double> flat(const std::vector<Vec3> &v) {
 } // namespace
 
 CfdOutputs::CfdOutputs(const flow::CfdCase &c, const fv::FvMesh &fv, const par::Communicator &comm,
-                       std::filesystem::path folder)
+                       std::filesystem::path folder, bool append)
     : case_(&c), fv_(&fv), comm_(comm), folder_(std::move(folder)), steady_(c.is_steady()),
-      residuals_((folder_ / "residuals.csv").string(), residual_columns(steady_), comm.is_root()) {
+      residuals_((folder_ / "residuals.csv").string(), residual_columns(steady_), comm.is_root(),
+                 append) {
   files_.push_back("residuals.csv");
   if (!c.forces.empty()) {
-    forces_csv_ = std::make_unique<io::CsvMonitor>((folder_ / "forces.csv").string(),
-                                                   force_columns(c, steady_), comm.is_root());
+    forces_csv_ = std::make_unique<io::CsvMonitor>(
+        (folder_ / "forces.csv").string(), force_columns(c, steady_), comm.is_root(), append);
     files_.push_back("forces.csv");
   }
   if (!c.probes.empty()) {
@@ -66,8 +67,8 @@ CfdOutputs::CfdOutputs(const flow::CfdCase &c, const fv::FvMesh &fv, const par::
       points.push_back(flow::to_vec3(p.location));
     }
     probes_.emplace(fv, points, "probes");
-    probes_csv_ = std::make_unique<io::CsvMonitor>((folder_ / "probes.csv").string(),
-                                                   probe_columns(c, steady_), comm.is_root());
+    probes_csv_ = std::make_unique<io::CsvMonitor>(
+        (folder_ / "probes.csv").string(), probe_columns(c, steady_), comm.is_root(), append);
     files_.push_back("probes.csv");
   }
   for (std::size_t i = 0; i < c.line_samples.size(); ++i) {

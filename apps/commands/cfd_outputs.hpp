@@ -26,8 +26,9 @@ struct ForceRecord {
 /// Monitors and field output of one run (collective calls on every rank; rank 0 writes).
 class CfdOutputs {
 public:
+  /// `append`: a restart continues the monitor files in `folder` (see cfd_restart.hpp).
   CfdOutputs(const flow::CfdCase &c, const fv::FvMesh &fv, const par::Communicator &comm,
-             std::filesystem::path folder);
+             std::filesystem::path folder, bool append = false);
 
   /// After each step/iteration `index` (1-based): residual row; forces/probes every
   /// monitor_every; fields every fields_every.

@@ -97,6 +97,9 @@ public:
   [[nodiscard]] const SolverSettings &settings() const;
   [[nodiscard]] const fv::FvMesh &fv_mesh() const;
 
+  /// Checkpoint/restart (flow/restart/solver_checkpoint.hpp) reads and restores the state.
+  friend struct SolverStateAccess;
+
 private:
   struct Impl;
   std::unique_ptr<Impl> impl_;

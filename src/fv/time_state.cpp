@@ -30,6 +30,16 @@ void TimeState::set_dt(double dt) {
   dt_ = dt;
 }
 
+void TimeState::restore(double time, int step, double dt, double last_dt, double dt_old) {
+  if (step < 0)
+    throw InputError(SourceLocation{"", 0, "time.step"}, "step count must be >= 0");
+  set_dt(dt);
+  time_ = time;
+  step_ = step;
+  last_dt_ = last_dt;
+  dt_old_ = dt_old;
+}
+
 void TimeState::advance() {
   if (step_ > 0)
     dt_old_ = last_dt_;

@@ -19,11 +19,17 @@ public:
   [[nodiscard]] double time() const { return time_; }
   [[nodiscard]] double dt() const { return dt_; }
   [[nodiscard]] double dt_old() const { return dt_old_; }
+  /// Δt of the last finished step (0 before the first) [s]: the next step's dt_old.
+  [[nodiscard]] double last_dt() const { return last_dt_; }
   [[nodiscard]] int step() const { return step_; }
   [[nodiscard]] const std::string &scheme() const { return scheme_; }
   [[nodiscard]] static const std::vector<std::string> &scheme_names();
 
   void set_dt(double dt);
+  /// Checkpoint/restart: the state after `step` finished steps ending at `time` [s], the last
+  /// of length `last_dt` after one of `dt_old`, the next one of `dt` [s] (bit-for-bit the
+  /// values time(), step(), last_dt(), dt_old(), dt() returned when it was saved).
+  void restore(double time, int step, double dt, double last_dt, double dt_old);
   /// Starts the next step: dt_old ← dt of the finished step, time += dt, step += 1. Fields must
   /// store_old_time() at the same moment.
   void advance();

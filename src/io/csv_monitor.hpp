@@ -13,7 +13,11 @@ class CsvMonitor {
 public:
   /// Opens (truncates) `path` and writes the header; `write` false makes every call a no-op
   /// (pass comm.is_root()). Throws RunError when the file cannot be opened.
-  CsvMonitor(const std::string &path, std::vector<std::string> columns, bool write = true);
+  CsvMonitor(const std::string &path, std::vector<std::string> columns, bool write = true,
+             bool append = false);
+  /// `append`: continue an existing file (a restart): rows are added after its content, whose
+  /// header must equal `columns` (InputError naming the file otherwise); a missing or empty
+  /// file starts with the header.
   /// Appends one row (17 significant digits); the size must match the columns.
   void row(std::span<const double> values);
   [[nodiscard]] const std::vector<std::string> &columns() const { return columns_; }

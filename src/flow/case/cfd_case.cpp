@@ -217,6 +217,9 @@ CfdCase parse_cfd_case(const config::Table &root, toml::table *resolved) {
   if (c.mesh.generator == "file") {
     c.mesh.file = (root.base_directory() / c.mesh.file).lexically_normal().string();
   }
+  if (!c.initial.map_from.empty()) {
+    c.initial.map_from = (root.base_directory() / c.initial.map_from).lexically_normal().string();
+  }
   for (std::size_t i = 0; i < c.boundaries.size(); ++i) {
     c.boundaries[i].location = root.location_of(*root.get("boundary")->as_array()->get(i),
                                                 "boundary[" + std::to_string(i) + "]")

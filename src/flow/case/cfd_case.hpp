@@ -84,10 +84,12 @@ struct RunSettings {
   [[nodiscard]] SolverSettings solver_settings() const;
 };
 
-/// [initial]: uniform initial fields.
+/// [initial]: uniform initial fields, or fields mapped from another run's checkpoint.
 struct InitialSettings {
   std::vector<double> velocity;
   double pressure = 0.0;
+  std::string map_from;            ///< checkpoint directory (absolute; empty: uniform fields)
+  std::string map_time = "source"; ///< source | zero: start time of a mapped start
 };
 
 /// [output].
@@ -96,6 +98,8 @@ struct OutputSettings {
   int monitor_every = 1; ///< forces/probes rows every N steps/iterations
   int log_every = 10;    ///< progress line every N steps/iterations
   bool write_fields = true;
+  int checkpoint_every = 0; ///< checkpoint every N steps/iterations (0: none but the final)
+  bool checkpoint_at_end = true;
 };
 
 /// One [[forces]] entry.

@@ -129,6 +129,23 @@ config::Schema<InitialSettings> initial_schema() {
       .defaults(0.0)
       .doc("initial kinematic "
            "pressure");
+  s.text("map_from", &I::map_from)
+      .defaults("")
+      .doc("checkpoint directory of another run (any mesh, any rank count; relative to the case "
+           "file): u and p mapped to this mesh's cell centres (containing source cell + "
+           "least-squares gradient, second order; outside points: nearest cell), fluxes rebuilt "
+           "from u; velocity and pressure are then not used");
+  s.text("map_time", &I::map_time)
+      .one_of({"source", "zero"})
+      .defaults("source")
+      .doc("map_from: start at the checkpoint's time (source) or at t = 0 (zero)");
+  s.check([](const I &i, const config::Table &t) {
+    if (i.map_from.empty() && t.contains("map_time"))
+      t.fail("map_time", "map_time is only used with map_from");
+    if (!i.map_from.empty() && (t.contains("velocity") || t.contains("pressure")))
+      t.fail(t.contains("velocity") ? "velocity" : "pressure",
+             "uniform initial values are not used with map_from");
+  });
   return s;
 }
 
@@ -150,6 +167,14 @@ config::Schema<OutputSettings> output_schema() {
       .at_least(1)
       .defaults(10)
       .doc("progress line every N steps/iterations");
+  s.integer("checkpoint_every", &O::checkpoint_every)
+      .non_negative()
+      .defaults(0)
+      .doc("write a checkpoint (checkpoints/step_<N>) every N steps/iterations, keeping the last "
+           "two (0: none but the final one); vtank cfd --restart continues from one");
+  s.boolean("checkpoint_at_end", &O::checkpoint_at_end)
+      .defaults(true)
+      .doc("write a checkpoint after the last step/iteration");
   return s;
 }
 
