@@ -113,10 +113,11 @@ std::string summary_json(const flow::CfdCase &c, Index global_cells, int ranks,
   return j;
 }
 
-/// TOML text of the case's [mesh] table (file paths absolute) for the checkpoint manifests.
-std::string mesh_table_text(const flow::CfdCase &c, const toml::table &resolved) {
+/// TOML text of the case's [mesh] table as given (with --set overrides; file paths absolute)
+/// for the checkpoint manifests (a mapped start rebuilds the mesh from it).
+std::string mesh_table_text(const flow::CfdCase &c, const toml::table &root) {
   toml::table mesh;
-  if (const auto *t = resolved.get_as<toml::table>("mesh")) {
+  if (const auto *t = root.get_as<toml::table>("mesh")) {
     mesh = *t;
   }
   if (c.mesh.generator == "file") {
@@ -170,7 +171,7 @@ int run(const CfdOptions &o) {
   flow::IncompressibleSolver solver(fv, c.fluid.kinematic_viscosity(), flow::flow_boundaries(c),
                                     c.run.solver_settings());
   RunStats s;
-  const std::string mesh_table = mesh_table_text(c, resolved);
+  const std::string mesh_table = mesh_table_text(c, document.root().raw());
   if (!o.restart.empty()) {
     const std::string from =
         o.restart == "latest" ? flow::latest_checkpoint(output.string()) : o.restart;
@@ -202,6 +203,11 @@ int run(const CfdOptions &o) {
     solver.initialise_fluxes();
   }
   s.steps = s.first_step;
+  if (!c.is_steady() && solver.time() >= c.run.end_time * (1.0 - 1e-9) && comm.is_root()) {
+    log::warning("the run starts at t = {:.10g} >= solver.end_time = {:.10g}: no steps (raise "
+                 "end_time to continue)",
+                 solver.time(), c.run.end_time);
+  }
   CfdOutputs out(c, fv, comm, output, !o.restart.empty());
   if (!c.output.write_fields) {
     // Nothing point-based is needed after this (probes and line samples are located, no field
