@@ -262,6 +262,8 @@ TEST(Restart, CheckpointSeriesKeepsTheLastTwo) {
   }
   fs::create_directories(folder + "/checkpoints/step_00000009.partial"); // interrupted write
   EXPECT_EQ(latest_checkpoint(folder), checkpoint_path(folder, 4));
+  prune_checkpoints(folder, 2, true);
+  EXPECT_FALSE(fs::exists(folder + "/checkpoints/step_00000009.partial"));
   EXPECT_FALSE(fs::exists(checkpoint_path(folder, 2)));
   EXPECT_TRUE(fs::exists(checkpoint_path(folder, 3)));
   EXPECT_EQ(read_checkpoint_info(latest_checkpoint(folder)).step, 4);

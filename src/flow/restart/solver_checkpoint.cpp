@@ -200,9 +200,9 @@ CheckpointFields read_checkpoint_fields(const std::string &dir) {
       r.fail("its global cell count differs from rank 0's");
     }
     for (std::size_t c = 0; c < nc; ++c) {
-      const auto g = static_cast<std::size_t>(ids[c]);
-      if (ids[c] < 0.0 || g >= n_global)
+      if (!(ids[c] >= 0.0 && ids[c] < static_cast<double>(n_global)))
         r.fail("global cell id out of range");
+      const auto g = static_cast<std::size_t>(ids[c]);
       out.centres[g] = Vec3(centres[3 * c], centres[3 * c + 1], centres[3 * c + 2]);
       out.u[g] = Vec3(u[3 * c], u[3 * c + 1], u[3 * c + 2]);
       out.p[g] = p[c];
@@ -246,6 +246,17 @@ void prune_checkpoints(const std::string &folder, int keep, bool is_root) {
   const auto found = complete_checkpoints(folder);
   for (std::size_t i = 0; i + static_cast<std::size_t>(keep) < found.size(); ++i)
     fs::remove_all(found[i]);
+  // Called after a complete write: any .partial left is from an interrupted earlier one.
+  std::vector<fs::path> stale;
+  if (!fs::is_directory(fs::path(folder) / "checkpoints"))
+    return;
+  for (const auto &entry : fs::directory_iterator(fs::path(folder) / "checkpoints")) {
+    const std::string name = entry.path().filename().string();
+    if (entry.is_directory() && name.size() > 8 && name.ends_with(".partial"))
+      stale.push_back(entry.path());
+  }
+  for (const auto &p : stale)
+    fs::remove_all(p);
 }
 
 std::string latest_checkpoint(const std::string &folder) {
