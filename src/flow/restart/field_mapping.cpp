@@ -64,14 +64,14 @@ public:
     Index best = -1;
     double best_d2 = std::numeric_limits<double>::max();
     const Index r_max = std::max({n_[0], n_[1], n_[2]});
+    const auto lo = [&](int a, Index r) { return std::max<Index>(0, b0[uz(a)] - r); };
+    const auto hi = [&](int a, Index r) { return std::min<Index>(n_[uz(a)] - 1, b0[uz(a)] + r); };
     for (Index r = 0; r <= r_max; ++r) {
-      for (Index i = b0[0] - r; i <= b0[0] + r; ++i) {
-        for (Index j = b0[1] - r; j <= b0[1] + r; ++j) {
-          for (Index k = b0[2] - r; k <= b0[2] + r; ++k) {
+      for (Index i = lo(0, r); i <= hi(0, r); ++i) {
+        for (Index j = lo(1, r); j <= hi(1, r); ++j) {
+          for (Index k = lo(2, r); k <= hi(2, r); ++k) {
             if (std::max({std::abs(i - b0[0]), std::abs(j - b0[1]), std::abs(k - b0[2])}) != r)
               continue; // inside the ring: visited already
-            if (i < 0 || j < 0 || k < 0 || i >= n_[0] || j >= n_[1] || k >= n_[2])
-              continue;
             const auto b = bucket({i, j, k});
             for (std::size_t q = start_[b]; q < start_[b + 1]; ++q) {
               const Index c = cells_[q];
