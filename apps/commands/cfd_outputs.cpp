@@ -5,6 +5,9 @@
 
 #include <fmt/format.h>
 
+#include <cstdlib>
+#include <fstream>
+
 namespace vtank::apps {
 
 namespace {
@@ -44,6 +47,23 @@ std::vector<std::string> probe_columns(const flow::CfdCase &c, bool steady) {
   return columns;
 }
 
+/// The (time, file) entries of a .pvd collection written by io::PvdSeries (none if absent).
+std::vector<std::pair<double, std::string>> read_pvd_entries(const std::filesystem::path &pvd) {
+  std::vector<std::pair<double, std::string>> entries;
+  std::ifstream in(pvd);
+  for (std::string line; std::getline(in, line);) {
+    const auto t = line.find("timestep=\"");
+    const auto f = line.find("file=\"");
+    if (t == std::string::npos || f == std::string::npos) {
+      continue;
+    }
+    const auto f_end = line.find('"', f + 6);
+    entries.emplace_back(std::strtod(line.c_str() + t + 10, nullptr),
+                         line.substr(f + 6, f_end - f - 6));
+  }
+  return entries;
+}
+
 std::span<const double> flat(const std::vector<Vec3> &v) {
   return {v.empty() ? nullptr : v.front().data(), 3 * v.size()};
 }
@@ -78,7 +98,16 @@ CfdOutputs::CfdOutputs(const flow::CfdCase &c, const fv::FvMesh &fv, const par::
                         "line_samples[" + std::to_string(i) + "]");
   }
   if (c.output.write_fields) {
+    // A restart lists the earlier fields first (continue_monitor_files trimmed the file to the
+    // checkpoint), then adds its own.
+    const auto earlier = append ? read_pvd_entries(folder_ / "fields.pvd")
+                                : std::vector<std::pair<double, std::string>>{};
     pvd_ = std::make_unique<io::PvdSeries>((folder_ / "fields.pvd").string());
+    if (comm.is_root()) {
+      for (const auto &[t, file] : earlier) {
+        pvd_->add(t, file);
+      }
+    }
   }
 }
 

@@ -62,6 +62,27 @@ void continue_file(const fs::path &source, const fs::path &target, double limit,
   write_file_atomically(target, kept);
 }
 
+/// fields.pvd in the output folder: the entries up to the checkpoint (VTU files of a later,
+/// interrupted part stay on disk but leave the list; the old list is kept as a backup).
+void continue_pvd(const fs::path &pvd, double limit, std::int64_t step) {
+  const auto lines = read_lines(pvd);
+  std::string kept;
+  bool dropped = false;
+  for (const auto &line : lines) {
+    const auto t = line.find("timestep=\"");
+    if (t != std::string::npos && std::strtod(line.c_str() + t + 10, nullptr) > limit) {
+      dropped = true;
+      continue;
+    }
+    kept += line + "\n";
+  }
+  if (!dropped)
+    return;
+  const fs::path backup = backup_name(pvd, step);
+  fs::copy_file(pvd, backup);
+  write_file_atomically(pvd, kept);
+}
+
 } // namespace
 
 void continue_monitor_files(const fs::path &output, const fs::path &checkpoint,
@@ -79,6 +100,7 @@ void continue_monitor_files(const fs::path &output, const fs::path &checkpoint,
         source = output / name;
       continue_file(source, output / name, by_step ? step : info.time, info.step);
     }
+    continue_pvd(output / "fields.pvd", info.steady ? step : info.time, info.step);
   }
   comm.barrier();
 }
