@@ -1,8 +1,8 @@
 // Checkpoint/restart of IncompressibleSolver (flow/restart/solver_checkpoint.hpp): K steps in one
 // run equal K/2 steps + checkpoint + restart + K/2 steps bit-for-bit (PIMPLE BDF2 with fixed and
-// adaptive Δt, steady SIMPLE); a Δt changed on restart is taken up by variable-step BDF2; bad
-// checkpoints (truncated, corrupt, other mesh, missing, steady/transient) are InputErrors naming
-// the file and what is wrong.
+// adaptive Δt, steady SIMPLE); bad checkpoints (truncated, corrupt, other mesh, missing,
+// steady/transient) are InputErrors naming the file and what is wrong. (A Δt changed on restart:
+// slow_restart_time_step.cpp.)
 #include "solver_fixtures.hpp"
 #include "vtank/core/error.hpp"
 #include "vtank/flow/restart/solver_checkpoint.hpp"
@@ -135,42 +135,6 @@ TEST(Restart, SteadySimpleIsBitIdentical) {
   for (int i = 0; i < 15; ++i)
     second.advance();
   expect_identical(full, second);
-}
-
-TEST(Restart, ChangedTimeStepContinuesWithVariableStepBdf2) {
-  // Δt to 0.2 s, a restart with Δt/2 to 0.4 s: the errors against a Δt = 1.25 ms reference fall
-  // by ≈ 4 when Δt halves (second order across the step change). Wrong BDF2 coefficients after
-  // the change (r = 1 instead of 1/2) make that one step's ddt O(1) wrong: first order.
-  const auto mesh = mesh::channel_2d(2.0, 1.0, 16, 8, 1.0, 0.1);
-  const fv::FvMesh fv(mesh);
-  const auto run = [&](double dt, int steps, IncompressibleSolver *from_restart) {
-    auto solver =
-        std::make_unique<IncompressibleSolver>(fv, 0.02, channel_boundaries(), pimple(dt, 0.0));
-    if (from_restart == nullptr) {
-      solver->initialise_fluxes();
-    } else {
-      const std::string dir = temp_dir("dt_change") + "/step";
-      write_solver_checkpoint(dir, *from_restart, "");
-      restore_solver_checkpoint(dir, *solver);
-    }
-    for (int i = 0; i < steps; ++i)
-      solver->advance();
-    return solver;
-  };
-  const auto reference = run(0.00125, 320, nullptr);
-  std::vector<double> errors;
-  for (const double dt : {0.04, 0.02}) {
-    const auto first = run(dt, static_cast<int>(std::lround(0.2 / dt)), nullptr);
-    const auto second = run(0.5 * dt, static_cast<int>(std::lround(0.4 / dt)), first.get());
-    EXPECT_NEAR(second->time(), 0.4, 1e-12);
-    EXPECT_EQ(second->dt(), 0.5 * dt);
-    errors.push_back(test::max_difference(second->velocity(), reference->velocity()));
-  }
-  const double order = std::log2(errors[0] / errors[1]);
-  std::printf("observed order across the step change: %.2f (errors %.3e, %.3e)\n", order, errors[0],
-              errors[1]);
-  EXPECT_GT(order, 1.7) << "errors " << errors[0] << ", " << errors[1];
-  EXPECT_LT(order, 2.5) << "errors " << errors[0] << ", " << errors[1];
 }
 
 namespace {
