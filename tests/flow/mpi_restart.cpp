@@ -14,6 +14,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <unistd.h>
 
 using namespace vtank;
 using namespace vtank::flow;
@@ -71,8 +72,13 @@ int main(int argc, char **argv) {
       std::printf("[mpi %d ranks] %s: %s\n", comm.size(), what, ok ? "ok" : "FAILED");
     failures += ok ? 0 : 1;
   };
+  // One folder for all ranks (rank 0's process id: concurrent test runs do not share it).
+  std::int64_t id[1] = {static_cast<std::int64_t>(::getpid())};
+  comm.broadcast(std::span<std::int64_t>(id));
   const std::string root =
-      (fs::temp_directory_path() / ("vtank_mpi_restart_np" + std::to_string(comm.size()))).string();
+      (fs::temp_directory_path() /
+       ("vtank_mpi_restart_np" + std::to_string(comm.size()) + "_" + std::to_string(id[0])))
+          .string();
   if (comm.is_root())
     fs::remove_all(root);
   comm.barrier();
@@ -137,5 +143,8 @@ int main(int argc, char **argv) {
                  std::string::npos);
     }
   }
+  comm.barrier();
+  if (comm.is_root())
+    fs::remove_all(root);
   return failures == 0 ? 0 : 1;
 }

@@ -9,6 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -19,8 +21,18 @@ namespace fs = std::filesystem;
 
 namespace {
 
+/// This process's scratch folder (removed at exit) and a fresh sub-folder `name` of it.
+const fs::path &scratch() {
+  static const fs::path root =
+      fs::temp_directory_path() / ("vtank_restart_test_" + std::to_string(::getpid()));
+  static const struct Remove {
+    ~Remove() { fs::remove_all(root); }
+  } remove;
+  return root;
+}
+
 std::string temp_dir(const std::string &name) {
-  const auto d = fs::temp_directory_path() / ("vtank_restart_test_" + name);
+  const auto d = scratch() / name;
   fs::remove_all(d);
   fs::create_directories(d);
   return d.string();

@@ -11,6 +11,8 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <filesystem>
 
 using namespace vtank;
@@ -137,7 +139,9 @@ TEST(FieldMapping, CheckpointOfACoarseRunStartsAFinerOne) {
   source.initialise_fluxes();
   for (int i = 0; i < 20; ++i)
     source.advance();
-  const auto dir = (std::filesystem::temp_directory_path() / "vtank_map_test" / "step").string();
+  const auto root =
+      std::filesystem::temp_directory_path() / ("vtank_map_test_" + std::to_string(::getpid()));
+  const auto dir = (root / "step").string();
   write_solver_checkpoint(dir, source, "[mesh]\ngenerator = \"cavity\"\ncells = [16, 16, 1]\n");
   MeshSettings fine_settings = coarse_settings;
   fine_settings.cells = {24.0, 24.0, 1.0};
@@ -167,4 +171,5 @@ TEST(FieldMapping, CheckpointOfACoarseRunStartsAFinerOne) {
   write_solver_checkpoint(dir, source, "");
   IncompressibleSolver again(fine_fv, 0.01, b, t);
   EXPECT_THROW((void)map_checkpoint(dir, again, false), InputError);
+  std::filesystem::remove_all(root);
 }
