@@ -5,6 +5,9 @@
 
 #include <fmt/format.h>
 
+#include <cstdlib>
+#include <fstream>
+
 namespace vtank::apps {
 
 namespace {
@@ -44,6 +47,23 @@ std::vector<std::string> probe_columns(const flow::CfdCase &c, bool steady) {
   return columns;
 }
 
+/// The (time, file) entries of a .pvd collection written by io::PvdSeries (none if absent).
+std::vector<std::pair<double, std::string>> read_pvd_entries(const std::filesystem::path &pvd) {
+  std::vector<std::pair<double, std::string>> entries;
+  std::ifstream in(pvd);
+  for (std::string line; std::getline(in, line);) {
+    const auto t = line.find("timestep=\"");
+    const auto f = line.find("file=\"");
+    if (t == std::string::npos || f == std::string::npos) {
+      continue;
+    }
+    const auto f_end = line.find('"', f + 6);
+    entries.emplace_back(std::strtod(line.c_str() + t + 10, nullptr),
+                         line.substr(f + 6, f_end - f - 6));
+  }
+  return entries;
+}
+
 std::span<const double> flat(const std::vector<Vec3> &v) {
   return {v.empty() ? nullptr : v.front().data(), 3 * v.size()};
 }
@@ -51,13 +71,14 @@ std::span<const double> flat(const std::vector<Vec3> &v) {
 } // namespace
 
 CfdOutputs::CfdOutputs(const flow::CfdCase &c, const fv::FvMesh &fv, const par::Communicator &comm,
-                       std::filesystem::path folder)
+                       std::filesystem::path folder, bool append)
     : case_(&c), fv_(&fv), comm_(comm), folder_(std::move(folder)), steady_(c.is_steady()),
-      residuals_((folder_ / "residuals.csv").string(), residual_columns(steady_), comm.is_root()) {
+      residuals_((folder_ / "residuals.csv").string(), residual_columns(steady_), comm.is_root(),
+                 append) {
   files_.push_back("residuals.csv");
   if (!c.forces.empty()) {
-    forces_csv_ = std::make_unique<io::CsvMonitor>((folder_ / "forces.csv").string(),
-                                                   force_columns(c, steady_), comm.is_root());
+    forces_csv_ = std::make_unique<io::CsvMonitor>(
+        (folder_ / "forces.csv").string(), force_columns(c, steady_), comm.is_root(), append);
     files_.push_back("forces.csv");
   }
   if (!c.probes.empty()) {
@@ -66,8 +87,8 @@ CfdOutputs::CfdOutputs(const flow::CfdCase &c, const fv::FvMesh &fv, const par::
       points.push_back(flow::to_vec3(p.location));
     }
     probes_.emplace(fv, points, "probes");
-    probes_csv_ = std::make_unique<io::CsvMonitor>((folder_ / "probes.csv").string(),
-                                                   probe_columns(c, steady_), comm.is_root());
+    probes_csv_ = std::make_unique<io::CsvMonitor>(
+        (folder_ / "probes.csv").string(), probe_columns(c, steady_), comm.is_root(), append);
     files_.push_back("probes.csv");
   }
   for (std::size_t i = 0; i < c.line_samples.size(); ++i) {
@@ -77,7 +98,16 @@ CfdOutputs::CfdOutputs(const flow::CfdCase &c, const fv::FvMesh &fv, const par::
                         "line_samples[" + std::to_string(i) + "]");
   }
   if (c.output.write_fields) {
+    // A restart lists the earlier fields first (continue_monitor_files trimmed the file to the
+    // checkpoint), then adds its own.
+    const auto earlier = append ? read_pvd_entries(folder_ / "fields.pvd")
+                                : std::vector<std::pair<double, std::string>>{};
     pvd_ = std::make_unique<io::PvdSeries>((folder_ / "fields.pvd").string());
+    if (comm.is_root()) {
+      for (const auto &[t, file] : earlier) {
+        pvd_->add(t, file);
+      }
+    }
   }
 }
 
