@@ -60,8 +60,9 @@ public:
   /// pass over the matrix (SmoothSolver::solve_components; bit-identical to separate solves),
   /// bicgstab + ilu / dilu iterates them together (BicgstabSolver::solve_components, `a` not
   /// modified); the PETSc solvers write each diagonal into `a` and solve the components one
-  /// after the other (a then holds the last active component's diagonal). report[k].field = field + "xyz"[k].
-  /// symgs: an x with 3 (n_rows + n_halo) values (owned then halo rows) is swept in place.
+  /// after the other (a then holds the last active component's diagonal).
+  /// report[k].field = field + "xyz"[k]. symgs: an x with 3 (n_rows + n_halo) values (owned then
+  /// halo rows) is swept in place.
   std::array<SolveReport, 3> solve_components(CsrMatrix &a, std::span<const double> diag,
                                               std::span<const double> b, std::span<double> x,
                                               std::array<bool, 3> active,
