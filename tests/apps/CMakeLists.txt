@@ -11,4 +11,4 @@ set_tests_properties(apps.cfd PROPERTIES LABELS unit
 add_test(NAME apps.cfd_restart COMMAND ${Python3_EXECUTABLE} -m unittest -v test_cfd_restart
   WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(apps.cfd_restart PROPERTIES LABELS unit
-  ENVIRONMENT "VTANK=$<TARGET_FILE:vtank>;VTANK_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
+  ENVIRONMENT "VTANK=$<TARGET_FILE:vtank>;VTANK_SOURCE_DIR=${CMAKE_SOURCE_DIR};${VTANK_MPI_TEST_ENVIRONMENT}")
