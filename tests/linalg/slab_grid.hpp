@@ -20,8 +20,10 @@ struct Local {
   GlobalIndex row_start = 0;
 };
 
+/// neumann: no wall terms and a right side without the constant 0.5 (a singular, closed-domain
+/// system once the caller removes the mean of b).
 inline Local build_slab(const GridFaces &g, int nx, int ny, int nz, double c, MPI_Comm comm,
-                        int rank, int size) {
+                        int rank, int size, bool neumann = false) {
   const int k0 = nz * rank / size, k1 = nz * (rank + 1) / size;
   const GlobalIndex r0 = GlobalIndex{k0} * nx * ny, r1 = GlobalIndex{k1} * nx * ny;
   const auto n_owned = static_cast<Index>(r1 - r0);
@@ -68,8 +70,9 @@ inline Local build_slab(const GridFaces &g, int nx, int ny, int nz, double c, MP
                kk = static_cast<int>(gi / (nx * ny));
     const int walls =
         (ii == 0) + (ii == nx - 1) + (jj == 0) + (jj == ny - 1) + (kk == 0) + (kk == nz - 1);
-    l.a->add_diag(i, 2.0 * walls);
-    l.b[static_cast<std::size_t>(i)] = std::cos(0.13 * static_cast<double>(gi)) + 0.5;
+    l.a->add_diag(i, neumann ? 0.0 : 2.0 * walls);
+    l.b[static_cast<std::size_t>(i)] =
+        std::cos(0.13 * static_cast<double>(gi)) + (neumann ? 0.0 : 0.5);
   }
   return l;
 }
