@@ -3,6 +3,7 @@
 // steady SIMPLE cavity; a checkpoint of another rank count is refused naming the file; a mapped
 // start of the N-rank checkpoint onto the same mesh on N ranks reproduces u and p exactly.
 // Run by ctest on 1 and 2 ranks: mpiexec -n 2 build/tests/flow/flow_mpi_restart
+#include "restart_fixtures.hpp"
 #include "solver_fixtures.hpp"
 #include "vtank/core/error.hpp"
 #include "vtank/flow/restart/field_mapping.hpp"
@@ -41,12 +42,7 @@ SolverSettings settings(bool steady) {
 std::vector<FlowBoundary> boundaries(bool steady) {
   if (steady)
     return test::cavity_boundaries(1.0);
-  FlowBoundary inlet{"inlet", FlowBoundaryType::velocity_inlet};
-  inlet.velocity = fv::PatchValue<Vec3>(Vec3(1.0, 0.0, 0.0));
-  return {inlet,
-          {"outlet", FlowBoundaryType::pressure_outlet},
-          {"bottomWall", FlowBoundaryType::no_slip_wall},
-          {"topWall", FlowBoundaryType::no_slip_wall}};
+  return test::impulsive_channel_boundaries();
 }
 
 bool identical(const IncompressibleSolver &a, const IncompressibleSolver &b) {

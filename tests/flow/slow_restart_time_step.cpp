@@ -1,6 +1,7 @@
 // A Δt changed on restart is taken up by variable-step BDF2 (flow/restart/solver_checkpoint.hpp):
 // the observed order across the step change is 2. Label slow: ≈ 0.5 s Release, ≈ 15 CPU s in the
 // sanitizer build.
+#include "restart_fixtures.hpp"
 #include "solver_fixtures.hpp"
 #include "vtank/flow/restart/solver_checkpoint.hpp"
 
@@ -18,31 +19,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-/// This process's scratch folder (removed at exit) and a fresh sub-folder `name` of it.
-const fs::path &scratch() {
-  static const fs::path root =
-      fs::temp_directory_path() / ("vtank_restart_slow_" + std::to_string(::getpid()));
-  static const struct Remove {
-    ~Remove() { fs::remove_all(root); }
-  } remove;
-  return root;
-}
-
 std::string temp_dir(const std::string &name) {
-  const auto d = scratch() / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d.string();
-}
-
-/// Impulsively started channel flow (inlet 1 m/s, ν = 0.02).
-std::vector<FlowBoundary> channel_boundaries() {
-  FlowBoundary inlet{"inlet", FlowBoundaryType::velocity_inlet};
-  inlet.velocity = fv::PatchValue<Vec3>(Vec3(1.0, 0.0, 0.0));
-  return {inlet,
-          {"outlet", FlowBoundaryType::pressure_outlet},
-          {"bottomWall", FlowBoundaryType::no_slip_wall},
-          {"topWall", FlowBoundaryType::no_slip_wall}};
+  return test::restart_temp_dir("vtank_restart_slow", name);
 }
 
 SolverSettings pimple(double dt) {
@@ -70,8 +48,8 @@ TEST(Restart, ChangedTimeStepContinuesWithVariableStepBdf2) {
   const auto mesh = mesh::channel_2d(2.0, 1.0, 16, 8, 1.0, 0.1);
   const fv::FvMesh fv(mesh);
   const auto run = [&](double dt, int steps, IncompressibleSolver *from_restart) {
-    auto solver =
-        std::make_unique<IncompressibleSolver>(fv, 0.02, channel_boundaries(), pimple(dt));
+    auto solver = std::make_unique<IncompressibleSolver>(
+        fv, 0.02, test::impulsive_channel_boundaries(), pimple(dt));
     if (from_restart == nullptr) {
       solver->initialise_fluxes();
     } else {

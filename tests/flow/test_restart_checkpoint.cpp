@@ -3,6 +3,7 @@
 // adaptive Δt, steady SIMPLE); bad checkpoints (truncated, corrupt, other mesh, missing,
 // steady/transient) are InputErrors naming the file and what is wrong. (A Δt changed on restart:
 // slow_restart_time_step.cpp.)
+#include "restart_fixtures.hpp"
 #include "solver_fixtures.hpp"
 #include "vtank/core/error.hpp"
 #include "vtank/flow/restart/solver_checkpoint.hpp"
@@ -21,31 +22,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-/// This process's scratch folder (removed at exit) and a fresh sub-folder `name` of it.
-const fs::path &scratch() {
-  static const fs::path root =
-      fs::temp_directory_path() / ("vtank_restart_test_" + std::to_string(::getpid()));
-  static const struct Remove {
-    ~Remove() { fs::remove_all(root); }
-  } remove;
-  return root;
-}
-
 std::string temp_dir(const std::string &name) {
-  const auto d = scratch() / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d.string();
-}
-
-/// Impulsively started channel flow (inlet 1 m/s, ν = 0.02): a transient that develops.
-std::vector<FlowBoundary> channel_boundaries() {
-  FlowBoundary inlet{"inlet", FlowBoundaryType::velocity_inlet};
-  inlet.velocity = fv::PatchValue<Vec3>(Vec3(1.0, 0.0, 0.0));
-  return {inlet,
-          {"outlet", FlowBoundaryType::pressure_outlet},
-          {"bottomWall", FlowBoundaryType::no_slip_wall},
-          {"topWall", FlowBoundaryType::no_slip_wall}};
+  return test::restart_temp_dir("vtank_restart_test", name);
 }
 
 SolverSettings pimple(double dt, double max_courant) {
@@ -86,17 +64,17 @@ void transient_restart_is_bit_identical(double max_courant) {
   const fv::FvMesh fv(mesh);
   const auto settings = pimple(0.02, max_courant);
   const int k = 8;
-  IncompressibleSolver full(fv, 0.02, channel_boundaries(), settings);
+  IncompressibleSolver full(fv, 0.02, test::impulsive_channel_boundaries(), settings);
   full.initialise_fluxes();
   for (int i = 0; i < k; ++i)
     full.advance();
-  IncompressibleSolver first(fv, 0.02, channel_boundaries(), settings);
+  IncompressibleSolver first(fv, 0.02, test::impulsive_channel_boundaries(), settings);
   first.initialise_fluxes();
   for (int i = 0; i < k / 2; ++i)
     first.advance();
   const std::string dir = temp_dir("pimple") + "/step_4";
   write_solver_checkpoint(dir, first, "[mesh]\ngenerator = \"channel\"\n");
-  IncompressibleSolver second(fv, 0.02, channel_boundaries(), settings);
+  IncompressibleSolver second(fv, 0.02, test::impulsive_channel_boundaries(), settings);
   restore_solver_checkpoint(dir, second);
   EXPECT_EQ(second.step(), k / 2);
   EXPECT_EQ(second.time(), first.time());
