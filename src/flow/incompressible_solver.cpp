@@ -35,6 +35,12 @@ SolverSettings checked(SolverSettings s) {
     fail("relax_p", "pressure relaxation must be in (0, 1]");
   if (!(s.simplec_floor > 0.0 && s.simplec_floor <= 1.0))
     fail("simplec_floor", "SIMPLEC bound must be in (0, 1]");
+  if (s.anderson_depth < 0)
+    fail("anderson_depth", "must be >= 0 (0: no acceleration)");
+  if (!(s.anderson_damping > 0.0 && s.anderson_damping <= 1.0))
+    fail("anderson_damping", "must be in (0, 1]");
+  if (s.anderson_start < 1)
+    fail("anderson_start", "must be >= 1");
   if (s.time_scheme != "euler" && s.time_scheme != "bdf2")
     fail("time_scheme", "unknown time scheme '" + s.time_scheme + "' (valid: euler, bdf2)");
   if (s.algorithm == Algorithm::piso)

@@ -57,6 +57,14 @@ struct SolverSettings {
   /// cavity diverge, 0.033 (1.67×, as 0.05 at 0.97) converges in fewer iterations than 0.97
   /// (docs/flow-performance.md, fifth round). The converged solution does not depend on it.
   double simplec_floor = 0.05;
+  /// Steady: Anderson acceleration of the SIMPLE(C) iteration on the state (u, p, F), keeping
+  /// this many difference columns (0: off, plain SIMPLE(C)); see docs/flow-methods.md. It
+  /// changes the path, not the converged solution.
+  int anderson_depth = 0;
+  /// Steady: damping β of the accelerated step x + β f − (ΔX + β ΔF) γ, in (0, 1].
+  double anderson_damping = 1.0;
+  /// Steady: the first SIMPLE iteration that is accelerated (the ones before are plain).
+  int anderson_start = 1;
 };
 
 /// Normalised initial residuals of one step / iteration (OpenFOAM-style, see SolverOptions) and

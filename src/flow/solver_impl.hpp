@@ -5,6 +5,7 @@
 #include "vtank/flow/incompressible_solver.hpp"
 #include "vtank/fv/fvm.hpp"
 #include "vtank/fv/time_state.hpp"
+#include "vtank/linalg/anderson_acceleration.hpp"
 #include "vtank/linalg/csr_matrix.hpp"
 #include "vtank/linalg/linear_solver.hpp"
 
@@ -105,6 +106,20 @@ struct IncompressibleSolver::Impl {
   [[nodiscard]] double continuity_error();
   [[nodiscard]] double courant_number();
   StepReport simple_iteration();
+
+  // Steady acceleration (settings.anderson_depth > 0; steady_acceleration.cpp).
+  std::unique_ptr<linalg::AndersonAcceleration> anderson;
+  std::vector<double> state_x, state_g, state_w; ///< (u, p, F) packed: x_k, G(x_k), weights
+  /// Packs the active u components and p of the owned cells and F of every face into `out`.
+  void pack_state(std::vector<double> &out) const;
+  /// The inverse of pack_state (then refreshes halos and boundary values of u and p).
+  void unpack_state(const std::vector<double> &in);
+  /// Norm weights of the packed state: V_c/ΣV for u, V_c/(U² ΣV) for p and (n·d)_f/(|S_f| ΣV)
+  /// for F (F/|S| a velocity over the volume |S|(n·d)), halved on processor faces (each rank
+  /// holds them); U the largest |u| of the current field.
+  void set_state_weights();
+  /// x_{k+1} from x_k (state_x) and G(x_k) (the current fields).
+  void accelerate();
   StepReport transient_step();
 
   // The assembled momentum equation (kept between the predictor and the correctors).

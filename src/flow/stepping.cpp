@@ -53,6 +53,9 @@ StepReport IncompressibleSolver::Impl::simple_iteration() {
   r.time = static_cast<double>(iteration);
   r.dt = 1.0;
   r.outer_iterations = 1;
+  const bool accelerated = settings.anderson_depth > 0 && iteration >= settings.anderson_start;
+  if (accelerated)
+    pack_state(state_x);
   const auto [ru, iu] = momentum(settings.relax_u, true);
   const bool simplec = settings.algorithm == Algorithm::simplec;
   const auto [rp, ip] = pressure_corrector(settings.relax_p, simplec);
@@ -61,6 +64,8 @@ StepReport IncompressibleSolver::Impl::simple_iteration() {
   r.linear_iterations_u = iu;
   r.linear_iterations_p = ip;
   r.continuity = continuity_error();
+  if (accelerated)
+    accelerate();
   return r;
 }
 

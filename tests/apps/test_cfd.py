@@ -213,6 +213,12 @@ type = "no_slip_wall"
         self.assertEqual(result.returncode, 2)
         self.assertIn("--set: solver.convection: ", result.stderr)
 
+    def test_anderson_acceleration_is_refused_by_a_transient_algorithm(self):
+        case, err = self.check(self.BASE + "[solver]\nalgorithm = \"pimple\"\n"
+                               "anderson_depth = 2\n")
+        self.assertIn(f"vtank: error: {case}:16: solver.anderson_depth: key 'anderson_depth' is "
+                      "not used by a transient algorithm ('pimple')", err)
+
     def test_steady_tolerance_below_the_linear_tolerance_is_refused(self):
         # The initial residuals floor at the linear solvers' tolerance: such a run never stops.
         case, err = self.check(self.BASE + "[solver]\ntolerance = 1e-8\n"

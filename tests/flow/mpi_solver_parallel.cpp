@@ -1,6 +1,8 @@
 // The solver on N MPI ranks (METIS partition, halo exchange, PETSc MPIAIJ) reproduces the serial
 // solution cell by cell to solver tolerance: steady SIMPLE on a Re 100 lid-driven cavity (closed
-// domain, pressure reference) and transient PISO in a channel with inlet, outlet and walls.
+// domain, pressure reference), the same with Anderson acceleration (its least squares are global
+// reductions: every rank mixes with the same weights), and transient PISO in a channel with
+// inlet, outlet and walls.
 // Run by ctest on 1 and 2 ranks: mpiexec -n 2 build/tests/flow/flow_mpi_solver_parallel
 #include "solver_fixtures.hpp"
 #include "vtank/linalg/petsc_session.hpp"
@@ -22,9 +24,14 @@ struct Result {
   int steps = 0;
 };
 
-Result run(const mesh::PolyMesh &mesh, bool cavity) {
+enum class Case { simple_cavity, accelerated_cavity, piso_channel };
+
+Result run(const mesh::PolyMesh &mesh, Case which) {
+  const bool cavity = which != Case::piso_channel;
   const fv::FvMesh fv(mesh);
   SolverSettings s;
+  if (which == Case::accelerated_cavity)
+    s.anderson_depth = 3;
   s.convection = "linear_upwind";
   std::vector<FlowBoundary> b;
   if (cavity) {
@@ -75,11 +82,12 @@ int main(int argc, char **argv) {
   {
     linalg::PetscSession petsc;
     const auto comm = par::Communicator::world();
-    for (const bool cavity : {true, false}) {
+    for (const Case which : {Case::simple_cavity, Case::accelerated_cavity, Case::piso_channel}) {
+      const bool cavity = which != Case::piso_channel;
       const auto global = cavity ? square(1.0, 16) : mesh::channel_2d(3.0, 1.0, 24, 8, 1.0, 0.1);
-      const auto serial = run(global, cavity);
+      const auto serial = run(global, which);
       const auto local = mesh::distribute(global, comm, mesh::PartitionMethod::metis);
-      const auto par = run(local, cavity);
+      const auto par = run(local, which);
       double du = 0.0, dp = 0.0;
       for (Index i = 0; i < local.n_cells(); ++i) {
         const auto g = static_cast<std::size_t>(local.global_cell(i));
@@ -94,8 +102,12 @@ int main(int argc, char **argv) {
       if (comm.is_root()) {
         std::printf("[mpi %d ranks] %s: steps %d (serial %d), max |du| %.2e, |dp| %.2e, wall "
                     "force %.12f (serial %.12f) %s\n",
-                    comm.size(), cavity ? "SIMPLE cavity" : "PISO channel", par.steps, serial.steps,
-                    du, dp, par.lid_force, serial.lid_force, ok ? "ok" : "FAILED");
+                    comm.size(),
+                    which == Case::simple_cavity        ? "SIMPLE cavity"
+                    : which == Case::accelerated_cavity ? "SIMPLE cavity, Anderson depth 3"
+                                                        : "PISO channel",
+                    par.steps, serial.steps, du, dp, par.lid_force, serial.lid_force,
+                    ok ? "ok" : "FAILED");
       }
       failures += ok ? 0 : 1;
     }

@@ -203,6 +203,9 @@ SolverSettings RunSettings::solver_settings() const {
   s.relax_u = relax_u;
   s.relax_p = relax_p;
   s.simplec_floor = simplec_floor;
+  s.anderson_depth = anderson_depth;
+  s.anderson_damping = anderson_damping;
+  s.anderson_start = anderson_start;
   s.convection = convection;
   s.gradient = gradient;
   s.laplacian = laplacian;

@@ -76,7 +76,10 @@ struct RunSettings {
   double dt = 0.0, max_courant = 0.0, max_dt = 0.0;
   int n_outer = 1, n_correctors = 2, n_nonorth_correctors = 0;
   double outer_tolerance = 0.0, relax_u = 0.0, relax_p = 0.0;
-  double simplec_floor = 0.05; ///< SolverSettings::simplec_floor
+  double simplec_floor = 0.05;   ///< SolverSettings::simplec_floor
+  int anderson_depth = 0;        ///< SolverSettings::anderson_depth
+  double anderson_damping = 1.0; ///< SolverSettings::anderson_damping
+  int anderson_start = 1;        ///< SolverSettings::anderson_start
   std::string convection, gradient, laplacian;
   std::vector<double> reference_point;
   double reference_pressure = 0.0;

@@ -77,6 +77,19 @@ config::Schema<RunSettings> solver_schema() {
       .defaults(d.simplec_floor)
       .doc("simplec: lower bound of A - sum(a_N) as a fraction of A in V/(A - sum(a_N)); above "
            "u relaxation 1 - simplec_floor it over-corrects p by simplec_floor/(1 - relax_u)");
+  s.integer("anderson_depth", &R::anderson_depth)
+      .non_negative()
+      .defaults(d.anderson_depth)
+      .doc("simple/simplec: Anderson acceleration of the SIMPLE iteration on (u, p, flux) with "
+           "this many difference columns (0: off); changes the path, not the converged solution");
+  s.number("anderson_damping", &R::anderson_damping)
+      .range(0.01, 1.0)
+      .defaults(d.anderson_damping)
+      .doc("simple/simplec: damping of the accelerated step (1: undamped)");
+  s.integer("anderson_start", &R::anderson_start)
+      .at_least(1)
+      .defaults(d.anderson_start)
+      .doc("simple/simplec: first accelerated SIMPLE iteration (plain SIMPLE before it)");
   s.text("convection", &R::convection)
       .defaults(d.convection)
       .doc("convection scheme of u (`vtank doc cfd` lists them), deferred correction to upwind");
@@ -109,7 +122,9 @@ config::Schema<RunSettings> solver_schema() {
                                              "max_courant", "max_dt",         "n_correctors",
                                              "n_outer",     "outer_tolerance"};
     for (const auto &key :
-         steady ? transient : std::vector<std::string>{"max_iterations", "tolerance"}) {
+         steady ? transient
+                : std::vector<std::string>{"max_iterations", "tolerance", "anderson_depth",
+                                           "anderson_damping", "anderson_start"}) {
       if (t.contains(key)) {
         t.fail(key, "key '" + key + "' is not used " + why);
       }
