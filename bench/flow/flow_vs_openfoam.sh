@@ -184,7 +184,7 @@ part_steady() {
       say "vtank cfd cavity 129^2 Re $re (case file): $v $(python3 "$HERE/ghia_rms.py" csv "$o/u_centreline.csv" "$o/v_centreline.csv" "$re" "$DATA" 2>&1 | tail -1)"
       # Like for like with simpleFoam's case: U relaxed 0.9 and solved by symmetric Gauss-Seidel,
       # p relTol 0.05.
-      v9=$(vtank_run "${o}_u0.9" -- "$CASES/cavity_simple_129.toml" --set "fluid.nu=$nu" --set solver.relax_u=0.9 --set solvers.p.rel_tol=0.05 --set 'solvers.U.solver="symgs"' --set 'solvers.U.preconditioner="none"' --set "solver.max_iterations=${VTANK_MAX_ITERATIONS:-20000}")
+      v9=$(vtank_run "${o}_u0.9" -- "$CASES/cavity_simple_129.toml" --set "fluid.nu=$nu" --set solver.relax_u=0.9 --set solver.anderson_depth=0 --set solvers.p.rel_tol=0.05 --set 'solvers.U.solver="symgs"' --set 'solvers.U.preconditioner="none"' --set "solver.max_iterations=${VTANK_MAX_ITERATIONS:-20000}")
       say "vtank cfd cavity 129^2 Re $re (U relaxed 0.9 by symgs, p rel_tol 0.05): $v9"
       steady_ratios "cavity$re" "$v" "$v9"
       [[ ${STEADY_ITER_ERROR:-1} == 1 && -n $FOAM_BEST ]] && steady_iteration_error "$re" "$nu" "$o"
@@ -202,7 +202,7 @@ part_pitz2d() {
   local v v9
   v=$(vtank_run "$WORK/vtank_pitz2d" -- "$CASES/pitz2d_laminar.toml" --set "mesh.file=\"$c\"" --set "solver.max_iterations=${VTANK_MAX_ITERATIONS:-20000}")
   say "vtank cfd pitzDaily 2-D (same mesh, case file): $v"
-  v9=$(vtank_run "$WORK/vtank_pitz2d_u0.9" -- "$CASES/pitz2d_laminar.toml" --set "mesh.file=\"$c\"" --set solver.relax_u=0.9 --set solvers.p.rel_tol=0.1 --set "solver.max_iterations=${VTANK_MAX_ITERATIONS:-20000}")
+  v9=$(vtank_run "$WORK/vtank_pitz2d_u0.9" -- "$CASES/pitz2d_laminar.toml" --set "mesh.file=\"$c\"" --set solver.relax_u=0.9 --set solver.anderson_depth=0 --set solvers.p.rel_tol=0.1 --set "solver.max_iterations=${VTANK_MAX_ITERATIONS:-20000}")
   say "vtank cfd pitzDaily 2-D (U relaxed 0.9, p rel_tol 0.1): $v9"
   steady_ratios pitz2d "$v" "$v9"
 }

@@ -118,6 +118,9 @@ struct IncompressibleSolver::Impl {
   /// for F (F/|S| a velocity over the volume |S|(n·d)), halved on processor faces (each rank
   /// holds them); U the largest |u| of the current field.
   void set_state_weights();
+  /// range(begin, end, share) over the faces of the state: internal faces, then every non-empty
+  /// patch (share 0.5 on processor patches, whose faces both ranks hold; else 1).
+  template <class F> void for_each_state_face_range(F &&range) const;
   /// x_{k+1} from x_k (state_x) and G(x_k) (the current fields).
   void accelerate();
   StepReport transient_step();

@@ -16,6 +16,17 @@ std::size_t uz(Index i) { return static_cast<std::size_t>(i); }
 constexpr double anderson_restart_growth = 1.0;
 } // namespace
 
+template <class F> void IncompressibleSolver::Impl::for_each_state_face_range(F &&range) const {
+  const auto &m = fv->mesh();
+  range(Index{0}, m.n_internal_faces(), 1.0);
+  for (Index pi = 0; pi < static_cast<Index>(m.patches().size()); ++pi) {
+    if (fv->is_empty_patch(pi))
+      continue; // F = 0 there in every iterate: not part of the state
+    const auto &patch = m.patches()[uz(pi)];
+    range(patch.start, patch.end(), fv->is_coupled_patch(pi) ? 0.5 : 1.0);
+  }
+}
+
 void IncompressibleSolver::Impl::pack_state(std::vector<double> &out) const {
   const auto &m = fv->mesh();
   out.clear();
@@ -27,7 +38,9 @@ void IncompressibleSolver::Impl::pack_state(std::vector<double> &out) const {
   }
   for (Index c = 0; c < m.n_cells(); ++c)
     out.push_back(p[c]);
-  out.insert(out.end(), flux.begin(), flux.end());
+  for_each_state_face_range([&](Index begin, Index end, double) {
+    out.insert(out.end(), flux.begin() + begin, flux.begin() + end);
+  });
 }
 
 void IncompressibleSolver::Impl::unpack_state(const std::vector<double> &in) {
@@ -41,7 +54,10 @@ void IncompressibleSolver::Impl::unpack_state(const std::vector<double> &in) {
   }
   for (Index c = 0; c < m.n_cells(); ++c)
     p[c] = in[j++];
-  std::copy(in.begin() + static_cast<long>(j), in.end(), flux.begin());
+  for_each_state_face_range([&](Index begin, Index end, double) {
+    for (Index f = begin; f < end; ++f)
+      flux[uz(f)] = in[j++];
+  });
   u.correct_boundary_conditions(u.time());
   p.correct_boundary_conditions(p.time());
 }
@@ -65,21 +81,10 @@ void IncompressibleSolver::Impl::set_state_weights() {
   }
   for (Index c = 0; c < m.n_cells(); ++c)
     state_w.push_back(m.cell_volume(c) / (u_scale * u_scale * volume));
-  const std::size_t f0 = state_w.size();
-  state_w.resize(f0 + uz(m.n_faces()), 0.0);
-  const auto face_weight = [&](Index f) {
-    return 1.0 / (fv->delta_coeff(f) * m.face_area_magnitude(f) * volume);
-  };
-  for (Index f = 0; f < m.n_internal_faces(); ++f)
-    state_w[f0 + uz(f)] = face_weight(f);
-  for (Index pi = 0; pi < static_cast<Index>(m.patches().size()); ++pi) {
-    if (fv->is_empty_patch(pi))
-      continue; // F = 0 there in every iterate
-    const auto &patch = m.patches()[uz(pi)];
-    const double share = fv->is_coupled_patch(pi) ? 0.5 : 1.0;
-    for (Index f = patch.start; f < patch.end(); ++f)
-      state_w[f0 + uz(f)] = share * face_weight(f);
-  }
+  for_each_state_face_range([&](Index begin, Index end, double share) {
+    for (Index f = begin; f < end; ++f)
+      state_w.push_back(share / (fv->delta_coeff(f) * m.face_area_magnitude(f) * volume));
+  });
 }
 
 void IncompressibleSolver::Impl::accelerate() {

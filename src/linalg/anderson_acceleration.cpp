@@ -53,43 +53,41 @@ void AndersonAcceleration::mix(std::span<double> x, std::span<const double> g,
     dx_.resize(n * uz(depth_));
     df_.resize(n * uz(depth_));
   }
-  // New difference columns in the ring (f_prev_ holds f_k afterwards).
+  // One pass: the new difference columns in the ring, x_prev_ ← x_k, f_prev_ ← f_k, and the
+  // local parts of one reduction: the new Gram row <ΔF_slot, ΔF_c>, the right side <ΔF_c, f_k>
+  // and ‖f_k‖².
   const bool add_column = have_previous_ && depth_ > 0;
   const int slot = add_column ? (newest_ + 1) % depth_ : -1;
   if (add_column) {
-    double *dx = dx_.data() + uz(slot) * n;
-    double *df = df_.data() + uz(slot) * n;
-    for (std::size_t j = 0; j < n; ++j) {
-      const double f = g[j] - x[j];
-      dx[j] = x[j] - x_prev_[j];
-      df[j] = f - f_prev_[j];
-    }
     newest_ = slot;
     columns_ = std::min(columns_ + 1, depth_);
   }
-  for (std::size_t j = 0; j < n; ++j) {
-    x_prev_[j] = x[j];
-    f_prev_[j] = g[j] - x[j];
-  }
-  // One reduction: the new Gram row <ΔF_slot, ΔF_c>, the right side <ΔF_c, f_k>, and ‖f_k‖².
   const int m = columns_;
   std::vector<double> dots(uz(2 * m + 1), 0.0);
-  for (int c = 0; c < m; ++c) {
-    const double *dfc = df_.data() + uz(c) * n;
-    const double *dfs = add_column ? df_.data() + uz(slot) * n : nullptr;
-    double gs = 0.0, rhs = 0.0;
-    for (std::size_t j = 0; j < n; ++j) {
-      const double wd = w[j] * dfc[j];
-      if (dfs)
-        gs += wd * dfs[j];
-      rhs += wd * f_prev_[j];
-    }
-    dots[uz(c)] = gs;
-    dots[uz(m + c)] = rhs;
-  }
+  std::vector<const double *> df_columns(uz(m));
+  for (int c = 0; c < m; ++c)
+    df_columns[uz(c)] = df_.data() + uz(c) * n;
+  double *dx_new = add_column ? dx_.data() + uz(slot) * n : nullptr;
+  double *df_new = add_column ? df_.data() + uz(slot) * n : nullptr;
   double ff = 0.0;
-  for (std::size_t j = 0; j < n; ++j)
-    ff += w[j] * f_prev_[j] * f_prev_[j];
+  for (std::size_t j = 0; j < n; ++j) {
+    const double f = g[j] - x[j];
+    double dfs = 0.0;
+    if (add_column) {
+      dfs = f - f_prev_[j];
+      dx_new[j] = x[j] - x_prev_[j];
+      df_new[j] = dfs;
+    }
+    x_prev_[j] = x[j];
+    f_prev_[j] = f;
+    const double wj = w[j];
+    ff += wj * f * f;
+    for (int c = 0; c < m; ++c) {
+      const double wd = wj * df_columns[uz(c)][j];
+      dots[uz(c)] += wd * dfs;
+      dots[uz(m + c)] += wd * f;
+    }
+  }
   dots[uz(2 * m)] = ff;
   comm_.allreduce(dots, par::ReduceOp::sum);
   const double previous_norm = last_norm_;
@@ -129,18 +127,19 @@ void AndersonAcceleration::mix(std::span<double> x, std::span<const double> g,
     newest_ = -1;
     ++restarts_;
   }
-  // x_{k+1} = x_k + β f_k − Σ_c γ_c (ΔX_c + β ΔF_c).
+  // x_{k+1} = x_k + β f_k − Σ_c γ_c (ΔX_c + β ΔF_c), one pass.
   const double beta = damping_;
-  for (std::size_t j = 0; j < n; ++j)
-    x[j] += beta * f_prev_[j];
+  std::vector<const double *> dx_columns(uz(used_));
+  std::vector<double> gammas(uz(used_));
   for (int c = 0; c < used_; ++c) {
-    const double gc = gamma[c];
-    if (gc == 0.0)
-      continue;
-    const double *dxc = dx_.data() + uz(c) * n;
-    const double *dfc = df_.data() + uz(c) * n;
-    for (std::size_t j = 0; j < n; ++j)
-      x[j] -= gc * (dxc[j] + beta * dfc[j]);
+    dx_columns[uz(c)] = dx_.data() + uz(c) * n;
+    gammas[uz(c)] = gamma[c];
+  }
+  for (std::size_t j = 0; j < n; ++j) {
+    double v = x[j] + beta * f_prev_[j];
+    for (int c = 0; c < used_; ++c)
+      v -= gammas[uz(c)] * (dx_columns[uz(c)][j] + beta * df_columns[uz(c)][j]);
+    x[j] = v;
   }
   have_previous_ = true;
 }
