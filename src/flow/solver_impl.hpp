@@ -110,7 +110,8 @@ struct IncompressibleSolver::Impl {
   // Steady acceleration (settings.anderson_depth > 0; steady_acceleration.cpp).
   std::unique_ptr<linalg::AndersonAcceleration> anderson;
   std::vector<double> state_x, state_g, state_w; ///< (u, p, F) packed: x_k, G(x_k), weights
-  /// Packs the active u components and p of the owned cells and F of every face into `out`.
+  /// Packs the active u components and p of the owned cells and F of the faces of
+  /// for_each_state_face_range (not the empty patches') into `out`.
   void pack_state(std::vector<double> &out) const;
   /// The inverse of pack_state (then refreshes halos and boundary values of u and p).
   void unpack_state(const std::vector<double> &in);

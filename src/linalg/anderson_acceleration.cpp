@@ -32,13 +32,6 @@ AndersonAcceleration::AndersonAcceleration(int depth, double damping, double res
   gram_.assign(uz(depth * depth), 0.0);
 }
 
-void AndersonAcceleration::reset() {
-  have_previous_ = false;
-  columns_ = 0;
-  newest_ = -1;
-  used_ = 0;
-}
-
 void AndersonAcceleration::mix(std::span<double> x, std::span<const double> g,
                                std::span<const double> w) {
   const std::size_t n = x.size();

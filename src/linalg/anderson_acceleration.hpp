@@ -35,16 +35,12 @@ public:
   /// weights of the norm, one per entry (≥ 0). All three have the same size on every call
   /// (a RunError otherwise); collective over the communicator.
   void mix(std::span<double> x, std::span<const double> g, std::span<const double> w);
-  /// Forgets the history (the next mix is a plain damped step).
-  void reset();
 
   [[nodiscard]] int depth() const { return depth_; }
-  /// Columns used by the last mix (0 on the first call after a reset).
+  /// Columns used by the last mix (0 on the first call and after a safeguard restart).
   [[nodiscard]] int columns_used() const { return used_; }
   /// Restarts by the safeguard so far.
   [[nodiscard]] int restarts() const { return restarts_; }
-  /// ‖f_k‖_W of the last mix.
-  [[nodiscard]] double last_residual_norm() const { return last_norm_; }
 
 private:
   int depth_;
@@ -60,7 +56,7 @@ private:
   int columns_ = 0, newest_ = -1, used_ = 0, restarts_ = 0;
   /// Gram matrix ΔFᵀWΔF of the ring (depth × depth, row-major by ring slot).
   std::vector<double> gram_;
-  double last_norm_ = 0.0;
+  double last_norm_ = 0.0; ///< ‖f‖_W of the last mix
 };
 
 } // namespace vtank::linalg
