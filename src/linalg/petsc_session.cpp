@@ -1,6 +1,7 @@
 #include "vtank/linalg/petsc_session.hpp"
 
 #include "vtank/core/error.hpp"
+#include "vtank/par/communicator.hpp"
 
 #include <petscsys.h>
 
@@ -19,6 +20,10 @@ PetscSession::PetscSession() {
     PetscBool initialised = PETSC_FALSE;
     PetscInitialized(&initialised);
     if (!initialised) {
+      int mpi_initialised = 0;
+      MPI_Initialized(&mpi_initialised);
+      if (mpi_initialised == 0)
+        par::isolate_singleton_start(); // PETSc calls MPI_Init itself
       if (PetscInitializeNoArguments() != 0) {
         throw RunError("PETSc initialisation failed");
       }

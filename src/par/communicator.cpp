@@ -3,6 +3,7 @@
 #include "vtank/core/error.hpp"
 
 #include <algorithm>
+#include <cstdlib>
 #include <string>
 
 namespace vtank::par {
@@ -167,10 +168,19 @@ void Communicator::neighbour_exchange(std::span<ExchangeBuffer> buffers, int tag
   }
 }
 
+void isolate_singleton_start() {
+  for (const char *launched : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_RANK", "PMI_SIZE"}) {
+    if (std::getenv(launched) != nullptr)
+      return;
+  }
+  setenv("OMPI_MCA_ess_singleton_isolated", "1", 0); // 0: the user's own value wins
+}
+
 MpiSession::MpiSession(int *argc, char ***argv) {
   int initialised = 0;
   MPI_Initialized(&initialised);
   if (initialised == 0) {
+    isolate_singleton_start();
     MPI_Init(argc, argv);
     owns_ = true;
   }

@@ -72,6 +72,14 @@ private:
   MPI_Comm comm_ = MPI_COMM_NULL;
 };
 
+/// To be called before MPI_Init (MpiSession and the PETSc session do): in a process that no
+/// launcher started (no mpirun/srun environment) Open MPI's singleton start forks an orted
+/// daemon, ≈ 0.2 s of wall time per serial run here (docs/flow-performance.md, seventh round);
+/// this asks it not to (OMPI_MCA_ess_singleton_isolated, Open MPI ≥ 4.0; a serial run spawns no
+/// processes, so it needs no daemon). A setting of the user's own is kept; other MPI libraries
+/// ignore the variable.
+void isolate_singleton_start();
+
 /// RAII MPI_Init/MPI_Finalize for executables (no-op if MPI is already initialised).
 class MpiSession {
 public:
