@@ -71,7 +71,10 @@ timed() { # timed LOG CMD...: stamped log with /usr/bin/time -v appended
 }
 now() { echo "$EPOCHREALTIME"; }
 say() { echo "$*" | tee -a "$WORK/results.txt"; }
-say "# $(date -u '+%F %T UTC') $(uname -n), load average: $(cut -d' ' -f1-3 /proc/loadavg)"
+# The machine's CPU goes into the header: the ratios depend on it (docs/flow-performance.md,
+# seventh round: the same binaries rank the steady cases differently on two CPUs).
+cpu_model=$(awk -F': *' '/^model name/ { print $2; exit }' /proc/cpuinfo)
+say "# $(date -u '+%F %T UTC') $(uname -n), ${cpu_model:-unknown CPU} × $(nproc), load average: $(cut -d' ' -f1-3 /proc/loadavg)"
 # Per-step times for the ratio table printed at the end (key -> seconds).
 declare -A T=()
 
