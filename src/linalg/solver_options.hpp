@@ -66,6 +66,11 @@ struct SolverOptions {
 
 /// The declared case-file keys of SolverOptions (defaults: CG + BoomerAMG, 1e-6).
 const config::Schema<SolverOptions> &solver_options_schema();
+/// Why o.solver ignores o.preconditioner (symgs takes none, amg only its own), or "" when it is
+/// used. The schema refuses an explicit preconditioner of the input for such a solver; callers
+/// that merge defaults under the user's keys (whose copied nodes lose their source position)
+/// check the user's own table with it.
+[[nodiscard]] std::string ignored_preconditioner(const SolverOptions &o);
 
 /// The nearest of `choices` to `word` by edit distance (for "did you mean" messages).
 std::string nearest_name(const std::string &word, const std::vector<std::string> &choices);

@@ -2,6 +2,15 @@
 
 namespace vtank::linalg {
 
+std::string ignored_preconditioner(const SolverOptions &o) {
+  if ((o.solver == "symgs" && o.preconditioner != "none") ||
+      (o.solver == "amg" && o.preconditioner != "none" && o.preconditioner != "amg")) {
+    return "solver = " + o.solver + " takes no preconditioner ('" + o.preconditioner +
+           "' would be ignored); remove the key or set \"none\"";
+  }
+  return {};
+}
+
 const config::Schema<SolverOptions> &solver_options_schema() {
   static const config::Schema<SolverOptions> schema = [] {
     using O = SolverOptions;
@@ -57,13 +66,9 @@ const config::Schema<SolverOptions> &solver_options_schema() {
       // schema default (boomeramg) nor a default a caller merged in (the flow case's U
       // defaults) counts.
       const toml::node *given = table.get("preconditioner");
-      if (given != nullptr && given->source().begin.line > 0 &&
-          ((o.solver == "symgs" && o.preconditioner != "none") ||
-           (o.solver == "amg" && o.preconditioner != "none" && o.preconditioner != "amg"))) {
-        table.fail("preconditioner", "solver = " + o.solver + " takes no preconditioner ('" +
-                                         o.preconditioner +
-                                         "' would be ignored); remove the key or set \"none\"");
-      }
+      const std::string ignored = ignored_preconditioner(o);
+      if (given != nullptr && given->source().begin.line > 0 && !ignored.empty())
+        table.fail("preconditioner", ignored);
     });
     return s;
   }();

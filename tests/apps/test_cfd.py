@@ -219,6 +219,20 @@ type = "no_slip_wall"
         self.assertIn(f"vtank: error: {case}:16: solver.anderson_depth: key 'anderson_depth' is "
                       "not used by a transient algorithm ('pimple')", err)
 
+    def test_smoother_with_an_explicit_preconditioner_is_refused_for_u(self):
+        # [solvers.U] is merged over vtank's U defaults (bicgstab + ilu): the user's own
+        # preconditioner must still be seen, and the default must not count.
+        case, err = self.check(self.BASE + "[solvers.U]\nsolver = \"symgs\"\n"
+                               "preconditioner = \"ilu\"\n")
+        self.assertIn(f"vtank: error: {case}:16: solvers.U.preconditioner: solver = symgs takes "
+                      "no preconditioner ('ilu' would be ignored); remove the key or set "
+                      "\"none\"", err)
+        case = self.dir / "case.toml"
+        for ok in ("", "preconditioner = \"none\"\n"):
+            case.write_text(self.BASE + "[solvers.U]\nsolver = \"symgs\"\n" + ok)
+            result = vtank("cfd", case, "--check")
+            self.assertEqual(result.returncode, 0, result.stderr)
+
     def test_steady_tolerance_below_the_linear_tolerance_is_refused(self):
         # The initial residuals floor at the linear solvers' tolerance: such a run never stops.
         case, err = self.check(self.BASE + "[solver]\ntolerance = 1e-8\n"

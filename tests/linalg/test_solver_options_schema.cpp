@@ -64,13 +64,18 @@ TEST(SolverOptionsSchema, SmootherWithAMergedDefaultPreconditionerIsAccepted) {
   // A caller that merges its own defaults under the user's keys (as the flow case does for U:
   // bicgstab + bjacobi_ilu) must not make symgs fail: only keys read from the input count.
   // (Nodes copied into such a merged table lose their source position, so a user's explicit
-  // preconditioner is not detected through it either; docs/linalg-krylov.md.)
+  // preconditioner is not detected through it: the caller checks its user's table with
+  // ignored_preconditioner(), as the flow case does; tests/apps/test_cfd.py.)
   const auto doc = config::Document::parse_string("[solvers.U]\nsolver = \"symgs\"\n", "case.toml");
   const auto user = doc.root().table("solvers").table("U");
   toml::table merged{{"solver", "bicgstab"}, {"preconditioner", "bjacobi_ilu"}};
   for (auto &&[key, node] : user.raw())
     merged.insert_or_assign(key, node);
-  EXPECT_EQ(solver_options_schema().parse(user.wrap(merged, user.key_path())).solver, "symgs");
+  const auto o = solver_options_schema().parse(user.wrap(merged, user.key_path()));
+  EXPECT_EQ(o.solver, "symgs");
+  EXPECT_EQ(ignored_preconditioner(o), "solver = symgs takes no preconditioner ('bjacobi_ilu' "
+                                       "would be ignored); remove the key or set \"none\"");
+  EXPECT_EQ(ignored_preconditioner({.solver = "cg", .preconditioner = "amg"}), "");
 }
 
 TEST(SolverOptionsSchema, SmootherAndPreconditionerReuse) {

@@ -104,6 +104,13 @@ void parse_linear_solvers(const config::Table &root, RunSettings &run, toml::tab
     u_merged.insert_or_assign(key, node);
   }
   run.momentum_solver = schema.parse(u_user.wrap(u_merged, u_user.key_path()), &resolved_u);
+  // The merged copies carry no source position, so the schema cannot tell the user's
+  // preconditioner from the default: checked here on the user's own table.
+  if (u_user.contains("preconditioner")) {
+    const std::string ignored = linalg::ignored_preconditioner(run.momentum_solver);
+    if (!ignored.empty())
+      u_user.fail("preconditioner", ignored);
+  }
   if (resolved) {
     resolved_solvers.insert_or_assign("U", std::move(resolved_u));
     resolved_solvers.insert_or_assign("p", std::move(resolved_p));
