@@ -46,6 +46,8 @@ double relative(double value, double reference) {
 // 2D-1 on level 4 (229 376 cells), the coarsest level of the family that meets the bar: level 3
 // has C_L +0.61 % (docs/flow-verification.md). The settings of the level-4 run documented there
 // (α_u 0.95, α_p 0.8): 2 114 SIMPLEC iterations, 2 207 s CPU measured on 2 ranks (≈ 40 min).
+// This test, run alone (one core, AMD EPYC, 15 Dec 2026): 2 113 iterations in 699 s, C_D
+// 5.58020 (+0.012 %), C_L 0.01063 (+0.09 %), Δp 0.11742 (−0.084 %); passes.
 TEST(ValidationDFG, Steady2D1) {
   const double cd_ref = 5.57953523384, cl_ref = 0.010618948146, dp_ref = 0.11752016697;
   CaseRun run("13_dfg_2d1", {"mesh.level=4", "solver.relax_u=0.95"});
