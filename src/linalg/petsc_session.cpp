@@ -20,10 +20,7 @@ PetscSession::PetscSession() {
     PetscBool initialised = PETSC_FALSE;
     PetscInitialized(&initialised);
     if (!initialised) {
-      int mpi_initialised = 0;
-      MPI_Initialized(&mpi_initialised);
-      if (mpi_initialised == 0)
-        par::isolate_singleton_start(); // PETSc calls MPI_Init itself
+      par::isolate_singleton_start(); // PETSc calls MPI_Init itself unless it was called
       if (PetscInitializeNoArguments() != 0) {
         throw RunError("PETSc initialisation failed");
       }

@@ -169,6 +169,10 @@ void Communicator::neighbour_exchange(std::span<ExchangeBuffer> buffers, int tag
 }
 
 void isolate_singleton_start() {
+  int initialised = 0;
+  MPI_Initialized(&initialised);
+  if (initialised != 0)
+    return; // too late to matter
   for (const char *launched : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_RANK", "PMI_SIZE"}) {
     if (std::getenv(launched) != nullptr)
       return;

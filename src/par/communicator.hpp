@@ -77,7 +77,7 @@ private:
 /// daemon, ≈ 0.2 s of wall time per serial run here (docs/flow-performance.md, seventh round);
 /// this asks it not to (OMPI_MCA_ess_singleton_isolated, Open MPI ≥ 4.0; a serial run spawns no
 /// processes, so it needs no daemon). A setting of the user's own is kept; other MPI libraries
-/// ignore the variable.
+/// ignore the variable. No-op once MPI is initialised.
 void isolate_singleton_start();
 
 /// RAII MPI_Init/MPI_Finalize for executables (no-op if MPI is already initialised).
