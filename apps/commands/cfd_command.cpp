@@ -133,7 +133,9 @@ bool finite(const flow::StepReport &r) {
 }
 
 int run(const CfdOptions &o) {
-  const par::MpiSession mpi(nullptr, nullptr);
+  // A serial run (no launcher) needs no MPI: starting and finalising Open MPI as a singleton
+  // costs ≈ 0.03 s of CPU and 0.07 s of wall time (docs/flow-performance.md, tenth round).
+  const par::MpiSession mpi(nullptr, nullptr, par::MpiSession::Serial::without_mpi);
   const auto comm = par::Communicator::world();
   const auto document = load_case(o.input);
   toml::table resolved;

@@ -167,10 +167,10 @@ void Communicator::neighbour_exchange(std::span<ExchangeBuffer> buffers, int tag
   }
 }
 
-MpiSession::MpiSession(int *argc, char ***argv) {
+MpiSession::MpiSession(int *argc, char ***argv, Serial serial) {
   int initialised = 0;
   MPI_Initialized(&initialised);
-  if (initialised == 0) {
+  if (initialised == 0 && (serial == Serial::start_mpi || started_by_launcher())) {
     isolate_singleton_start();
     MPI_Init(argc, argv);
     owns_ = true;

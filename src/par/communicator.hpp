@@ -85,10 +85,20 @@ private:
 /// user's own is kept; other MPI libraries ignore the variables. No-op once MPI is initialised.
 void isolate_singleton_start();
 
+/// Whether a launcher (mpirun/mpiexec, srun, a PMI or PMIx server) started this process: its
+/// environment names the job size or this process's rank.
+[[nodiscard]] bool started_by_launcher();
+
 /// RAII MPI_Init/MPI_Finalize for executables (no-op if MPI is already initialised).
 class MpiSession {
 public:
-  MpiSession(int *argc, char ***argv);
+  /// What a process that no launcher started does (started_by_launcher() false).
+  enum class Serial {
+    start_mpi,  ///< starts MPI as an isolated singleton (isolate_singleton_start)
+    without_mpi ///< leaves MPI uninitialised: Communicator::world() is the serial stub, and a
+                ///< library that needs MPI later (PETSc) starts it itself
+  };
+  MpiSession(int *argc, char ***argv, Serial serial = Serial::start_mpi);
   ~MpiSession();
   MpiSession(const MpiSession &) = delete;
   MpiSession &operator=(const MpiSession &) = delete;

@@ -57,15 +57,19 @@ void give_private_session_base() {
 
 } // namespace
 
+bool started_by_launcher() {
+  for (const char *launched : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_RANK", "PMI_SIZE"}) {
+    if (std::getenv(launched) != nullptr)
+      return true;
+  }
+  return false;
+}
+
 void isolate_singleton_start() {
   int initialised = 0;
   MPI_Initialized(&initialised);
-  if (initialised != 0)
-    return; // too late to matter
-  for (const char *launched : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_RANK", "PMI_SIZE"}) {
-    if (std::getenv(launched) != nullptr)
-      return;
-  }
+  if (initialised != 0 || started_by_launcher())
+    return;                                          // too late to matter, or a launcher's process
   setenv("OMPI_MCA_ess_singleton_isolated", "1", 0); // 0: the user's own value wins
   give_private_session_base();
   // One process has no peer to reach: the ob1 layer with its self transport is all it needs.

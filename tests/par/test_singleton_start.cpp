@@ -26,12 +26,17 @@ namespace fs = std::filesystem;
 struct ProbeReport {
   std::string session_base;
   bool session_made = false;
+  bool mpi_initialised = false;
 };
 
 class Probe {
 public:
-  explicit Probe(const std::string &release)
-      : pipe_(popen((std::string(VTANK_SINGLETON_PROBE) + " " + release).c_str(), "r")) {}
+  /// `environment`: a prefix of the command line (`env ...`), empty for this process's own.
+  explicit Probe(const std::string &release, const std::string &mode = "start_mpi",
+                 const std::string &environment = "")
+      : pipe_(popen(
+            (environment + std::string(VTANK_SINGLETON_PROBE) + " " + release + " " + mode).c_str(),
+            "r")) {}
   Probe(const Probe &) = delete;
   Probe &operator=(const Probe &) = delete;
   ~Probe() {
@@ -44,9 +49,10 @@ public:
     std::array<char, 4096> line{};
     if (pipe_ != nullptr && std::fgets(line.data(), static_cast<int>(line.size()), pipe_)) {
       std::istringstream in(line.data());
-      int made = 0;
-      in >> r.session_base >> made;
+      int made = 0, initialised = 0;
+      in >> r.session_base >> made >> initialised;
       r.session_made = made == 1;
+      r.mpi_initialised = initialised == 1;
     }
     return r;
   }
@@ -91,6 +97,8 @@ TEST(SingletonStart, ConcurrentRunsGetTheirOwnSessionDirectoriesAndRemoveThem) {
   ASSERT_NE(a.session_base, "");
   ASSERT_NE(a.session_base, "(none)");
   ASSERT_NE(b.session_base, "(none)");
+  EXPECT_TRUE(a.mpi_initialised);
+  EXPECT_TRUE(b.mpi_initialised);
   EXPECT_NE(a.session_base, b.session_base);
   // Both MPI starts are alive now, and Open MPI made its session tree in each one's base.
   EXPECT_TRUE(a.session_made) << a.session_base;
@@ -124,6 +132,54 @@ TEST(SingletonStart, ManyConcurrentStartsAllSucceed) {
       failed += p->wait() != 0 ? 1 : 0;
   }
   EXPECT_EQ(failed, 0) << "of " << rounds * at_once << " concurrent serial MPI starts";
+}
+
+TEST(SingletonStart, SerialSessionWithoutMpiStartsNothing) {
+  if (launched_by_mpirun())
+    GTEST_SKIP() << "the probe would inherit the launcher's environment";
+  // As `vtank cfd` opens its session: a process that no launcher started leaves MPI alone, so
+  // it gets no session base, and Open MPI makes nothing in its temporary directory. The probe
+  // starts without this process's own base (inherited, it would be replaced only by an MPI start).
+  const fs::path scratch =
+      fs::temp_directory_path() / ("vtank-serial-test-" + std::to_string(getpid()));
+  fs::create_directories(scratch);
+  Probe probe("-", "without_mpi",
+              "env -u OMPI_MCA_orte_tmpdir_base -u VTANK_OMPI_SESSION_BASE_PID TMPDIR=" +
+                  scratch.string() + " ");
+  const ProbeReport r = probe.report();
+  EXPECT_FALSE(r.mpi_initialised);
+  EXPECT_EQ(r.session_base, "(none)");
+  EXPECT_EQ(probe.wait(), 0);
+  EXPECT_TRUE(fs::is_empty(scratch)) << "something was made in " << scratch;
+  // The same start with MPI makes its session there (so the check above can fail).
+  Probe with_mpi("-", "start_mpi",
+                 "env -u OMPI_MCA_orte_tmpdir_base -u VTANK_OMPI_SESSION_BASE_PID TMPDIR=" +
+                     scratch.string() + " ");
+  const ProbeReport m = with_mpi.report();
+  EXPECT_TRUE(m.mpi_initialised);
+  EXPECT_TRUE(m.session_made);
+  EXPECT_EQ(fs::path(m.session_base).parent_path(), scratch);
+  EXPECT_EQ(with_mpi.wait(), 0);
+  fs::remove_all(scratch);
+}
+
+TEST(SingletonStart, StartedByLauncherReadsTheLaunchersVariables) {
+  // Each launcher's variable alone marks a launched process (restored afterwards).
+  for (const char *key : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_RANK", "PMI_SIZE"}) {
+    const char *before = std::getenv(key);
+    const std::string kept = before != nullptr ? before : "";
+    unsetenv(key);
+    const bool others = started_by_launcher();
+    setenv(key, "0", 1);
+    EXPECT_TRUE(started_by_launcher()) << key;
+    if (before != nullptr)
+      setenv(key, kept.c_str(), 1);
+    else
+      unsetenv(key);
+    if (!others && before == nullptr) {
+      EXPECT_FALSE(started_by_launcher()) << key;
+    }
+  }
 }
 
 } // namespace
