@@ -10,7 +10,17 @@
 namespace vtank::fv {
 namespace {
 
-class Upwind : public ConvectionScheme {
+/// corrections() by the scheme's own correction(), called without virtual dispatch.
+template <class Scheme> class SchemeWithCorrections : public ConvectionScheme {
+public:
+  void corrections(std::span<const FaceStencil> s, std::span<double> out) const final {
+    const auto &scheme = static_cast<const Scheme &>(*this);
+    for (std::size_t k = 0; k < s.size(); ++k)
+      out[k] = scheme.Scheme::correction(s[k]);
+  }
+};
+
+class Upwind final : public SchemeWithCorrections<Upwind> {
 public:
   [[nodiscard]] std::string name() const override { return "upwind"; }
   [[nodiscard]] bool needs_gradient() const override { return false; }
@@ -18,7 +28,7 @@ public:
 };
 
 /// Distance-weighted linear interpolation (second order on orthogonal, unskewed meshes).
-class Linear : public ConvectionScheme {
+class Linear final : public SchemeWithCorrections<Linear> {
 public:
   [[nodiscard]] std::string name() const override { return "linear"; }
   [[nodiscard]] bool needs_gradient() const override { return false; }
@@ -29,10 +39,13 @@ public:
 
 /// Gradient-corrected central differencing, ½(φ_C + φ_D) + ½[∇φ_C·(x_f − x_C) + ∇φ_D·(x_f − x_D)]
 /// (flow-solver spec; second order on skewed and distorted meshes), blended with upwind by γ.
-class Blended : public ConvectionScheme {
+class Blended final : public SchemeWithCorrections<Blended> {
 public:
   Blended(double gamma, std::string name) : gamma_(gamma), name_(std::move(name)) {}
   [[nodiscard]] std::string name() const override { return name_; }
+  [[nodiscard]] unsigned stencil_terms() const override {
+    return FaceStencil::grad_cf | FaceStencil::grad_df;
+  }
   [[nodiscard]] double correction(const FaceStencil &s) const override {
     const double cd = 0.5 * (s.phi_c + s.phi_d) + 0.5 * (s.grad_c_f + s.grad_d_f);
     return gamma_ * (cd - s.phi_c);
@@ -44,7 +57,7 @@ private:
 };
 
 /// Second-order upwind: φ_f = φ_C + ∇φ_C·(x_f − x_C).
-class LinearUpwind : public ConvectionScheme {
+class LinearUpwind final : public SchemeWithCorrections<LinearUpwind> {
 public:
   [[nodiscard]] std::string name() const override { return "linear_upwind"; }
   [[nodiscard]] unsigned stencil_terms() const override { return FaceStencil::grad_cf; }
@@ -52,7 +65,7 @@ public:
 };
 
 /// Limited: φ_f = φ_C + ψ(r) (1 − w_C)(φ_D − φ_C), i.e. ψ = 1 is linear, ψ = 0 upwind.
-class Limited : public ConvectionScheme {
+class Limited final : public SchemeWithCorrections<Limited> {
 public:
   Limited(std::string name, FluxLimiter limiter)
       : name_(std::move(name)), limiter_(std::move(limiter)) {}

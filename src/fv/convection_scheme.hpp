@@ -8,6 +8,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -37,6 +38,12 @@ public:
   [[nodiscard]] virtual unsigned stencil_terms() const { return FaceStencil::all_terms; }
   /// φ_f − φ_C, the explicit deferred correction to upwind.
   [[nodiscard]] virtual double correction(const FaceStencil &s) const = 0;
+  /// out[k] = correction(s[k]) for the stencils of one face (the components of a vector
+  /// field): one virtual call per face instead of one per component.
+  virtual void corrections(std::span<const FaceStencil> s, std::span<double> out) const {
+    for (std::size_t k = 0; k < s.size(); ++k)
+      out[k] = correction(s[k]);
+  }
 };
 
 /// A TVD flux limiter ψ(r) with r the Darwish–Moukalled gradient ratio

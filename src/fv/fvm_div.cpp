@@ -40,9 +40,10 @@ void div_impl(FvMatrix<T> &a, const fv::FaceScalars &flux, const fv::ConvectionS
     const Index c = from_owner ? o : n, d = from_owner ? n : o;
     const Vec3 &xf = m.face_centre(f);
     const Vec3 dcd = m.cell_centre(d) - m.cell_centre(c);
-    T corr{};
+    const Vec3 dcf = xf - m.cell_centre(c), ddf = xf - m.cell_centre(d);
+    fv::FaceStencil stencils[nc];
     for (int k = 0; k < nc; ++k) {
-      fv::FaceStencil s;
+      fv::FaceStencil &s = stencils[k];
       s.phi_c = component(x[uz(c)], k);
       s.phi_d = component(x[uz(d)], k);
       s.w_c = from_owner ? fv.weight(f) : 1.0 - fv.weight(f);
@@ -51,12 +52,16 @@ void div_impl(FvMatrix<T> &a, const fv::FaceScalars &flux, const fv::ConvectionS
         if ((terms & fv::FaceStencil::grad_cd) != 0U)
           s.grad_c_cd = grad_dot(g[uz(c)], k, dcd);
         if ((terms & fv::FaceStencil::grad_cf) != 0U)
-          s.grad_c_f = grad_dot(g[uz(c)], k, xf - m.cell_centre(c));
+          s.grad_c_f = grad_dot(g[uz(c)], k, dcf);
         if ((terms & fv::FaceStencil::grad_df) != 0U)
-          s.grad_d_f = grad_dot(g[uz(d)], k, xf - m.cell_centre(d));
+          s.grad_d_f = grad_dot(g[uz(d)], k, ddf);
       }
-      fv::FieldTraits<T>::set_component(corr, k, F * scheme.correction(s));
     }
+    double phi_f_minus_phi_c[nc];
+    scheme.corrections(stencils, phi_f_minus_phi_c);
+    T corr{};
+    for (int k = 0; k < nc; ++k)
+      fv::FieldTraits<T>::set_component(corr, k, F * phi_f_minus_phi_c[k]);
     a.source[uz(o)] -= corr;
     if (n_owned)
       a.source[uz(n)] += corr;

@@ -76,11 +76,13 @@ void AmgSolver::prepare(const CsrMatrix &a, const SolverOptions &o, SolveReport 
   rep.matrix_updated = changed;
   if (!changed)
     return;
-  if (!is_symmetric(a))
-    throw RunError("linear solve for '" + rep.field + "': " + rep.method +
-                   " needs a symmetric matrix (use solver = bicgstab or symgs)");
   const bool rebuild = new_pattern || amg_.empty() || o.reuse_preconditioner <= 1 ||
                        ++changes_since_build_ >= o.reuse_preconditioner;
+  // Checked whenever the aggregates are built (the first solve of every matrix, then every
+  // reuse_preconditioner-th change): an equation that is not symmetric fails at its first solve.
+  if (rebuild && !is_symmetric(a))
+    throw RunError("linear solve for '" + rep.field + "': " + rep.method +
+                   " needs a symmetric matrix (use solver = bicgstab or symgs)");
   if (rebuild) {
     amg_.build(a);
     changes_since_build_ = 0;

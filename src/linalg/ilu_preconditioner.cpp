@@ -92,6 +92,42 @@ void IluPreconditioner::factor_ilu0(const CsrMatrix &a, const double *diag) {
       zero_pivot(field_, "ilu", i);
     inv_diag_[i] = 1.0 / f[dp];
   }
+  pack_triangles();
+}
+
+void IluPreconditioner::pack_triangles() {
+  const CsrPattern &p = *pattern_;
+  const auto n = static_cast<std::size_t>(p.n_rows());
+  if (lower_.row_ptr.size() != n + 1) {
+    const Position *rp = p.row_ptr().data();
+    const Index *cols = p.local_cols().data();
+    for (auto *t : {&lower_, &upper_}) {
+      t->row_ptr.assign(1, 0);
+      t->source.clear();
+      t->cols.clear();
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto dp = static_cast<Position>(p.diag_pos(static_cast<Index>(i)));
+      for (auto m = rp[i]; m < rp[i + 1]; ++m) {
+        const auto j = static_cast<std::size_t>(cols[m]);
+        // Forward: the entries left of the diagonal with j < i (halo columns, j ≥ n, and
+        // any others dropped); backward: those right of it with j < n. Each in row order.
+        PackedTriangle *t =
+            m < dp ? (j < i ? &lower_ : nullptr) : (m > dp && j < n ? &upper_ : nullptr);
+        if (t == nullptr)
+          continue;
+        t->source.push_back(m);
+        t->cols.push_back(cols[m]);
+      }
+      lower_.row_ptr.push_back(static_cast<Position>(lower_.cols.size()));
+      upper_.row_ptr.push_back(static_cast<Position>(upper_.cols.size()));
+    }
+  }
+  for (auto *t : {&lower_, &upper_}) {
+    t->values.resize(t->source.size());
+    for (std::size_t q = 0; q < t->source.size(); ++q)
+      t->values[q] = factor_[static_cast<std::size_t>(t->source[q])];
+  }
 }
 
 void IluPreconditioner::factor(const CsrMatrix &a, std::span<const double> diag, int nc, Kind kind,
@@ -104,6 +140,8 @@ void IluPreconditioner::factor(const CsrMatrix &a, std::span<const double> diag,
   if (pattern_ != a.shared_pattern()) {
     pattern_ = a.shared_pattern();
     transpose_.clear();
+    lower_ = PackedTriangle{};
+    upper_ = PackedTriangle{};
   }
   field_ = field;
   kind_ = kind;
@@ -189,40 +227,37 @@ void IluPreconditioner::apply_dilu(const CsrMatrix &a, const double *r, double *
 }
 
 template <int NC> void IluPreconditioner::apply_ilu0(const double *r, double *z) const {
-  const CsrPattern &p = *pattern_;
-  const Position *rp = p.row_ptr().data();
-  const Index *cols = p.local_cols().data();
-  const double *f = factor_.data();
-  const auto n = static_cast<std::ptrdiff_t>(p.n_rows());
+  const auto n = static_cast<std::ptrdiff_t>(lower_.row_ptr.size()) - 1;
+  const Position *lp = lower_.row_ptr.data();
+  const Index *lc = lower_.cols.data();
+  const double *lv = lower_.values.data();
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     double s[NC];
     for (int k = 0; k < NC; ++k)
       s[k] = r[NC * i + k];
-    const auto dp = p.diag_pos(static_cast<Index>(i));
-    for (auto m = rp[i]; m < dp; ++m) {
-      const std::ptrdiff_t j = cols[m];
-      if (j >= i)
-        continue;
+    for (auto q = lp[i]; q < lp[i + 1]; ++q) {
+      const std::ptrdiff_t j = lc[q];
       for (int k = 0; k < NC; ++k)
-        s[k] -= f[m] * z[NC * j + k];
+        s[k] -= lv[q] * z[NC * j + k];
     }
     for (int k = 0; k < NC; ++k)
       z[NC * i + k] = s[k];
   }
+  const Position *up = upper_.row_ptr.data();
+  const Index *uc = upper_.cols.data();
+  const double *uv = upper_.values.data();
+  const double *rd = inv_diag_.data();
   for (std::ptrdiff_t i = n - 1; i >= 0; --i) {
     double s[NC];
     for (int k = 0; k < NC; ++k)
       s[k] = z[NC * i + k];
-    const auto dp = p.diag_pos(static_cast<Index>(i));
-    for (auto m = static_cast<Position>(dp + 1); m < rp[i + 1]; ++m) {
-      const std::ptrdiff_t j = cols[m];
-      if (j >= n)
-        continue;
+    for (auto q = up[i]; q < up[i + 1]; ++q) {
+      const std::ptrdiff_t j = uc[q];
       for (int k = 0; k < NC; ++k)
-        s[k] -= f[m] * z[NC * j + k];
+        s[k] -= uv[q] * z[NC * j + k];
     }
     for (int k = 0; k < NC; ++k)
-      z[NC * i + k] = s[k] * inv_diag_[static_cast<std::size_t>(i)];
+      z[NC * i + k] = s[k] * rd[i];
   }
 }
 

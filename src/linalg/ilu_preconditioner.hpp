@@ -57,6 +57,17 @@ private:
   std::vector<double> factor_;      ///< ILU(0): L (unit, strict lower) and U in A's pattern
   std::vector<double> inv_diag_;
   std::vector<Position> marker_; ///< ILU(0) set-up work: position of column c in the row
+  /// ILU(0) as applied: each row's owned strict lower (L) and upper (U) entries packed in row
+  /// order, so that the triangular solves read no diagonal positions, halo columns or branches.
+  /// The columns and source positions follow the pattern (built once per pattern), the values
+  /// each factor().
+  struct PackedTriangle {
+    std::vector<Position> row_ptr, source;
+    std::vector<Index> cols;
+    std::vector<double> values;
+  };
+  PackedTriangle lower_, upper_;
+  void pack_triangles();
   std::string field_;
   Kind kind_ = Kind::dilu;
   int nc_ = 0;

@@ -50,6 +50,8 @@ private:
   CsrHalo halo_;
   std::vector<double> x_, inv_diag_;
   std::vector<double> x3_, inv3_; ///< solve_components: 3 values per row (owned then halo)
+  /// solve_components with one or two active components: theirs alone, nc values per row.
+  std::vector<double> diag_c_, b_c_, inv_c_, xc_;
 };
 
 } // namespace vtank::linalg

@@ -25,33 +25,33 @@ inline void for_row(const Position *rp, const Index *cols, const std::int64_t d,
     f(k, cols[k]);
 }
 
-/// One Gauss–Seidel sweep of three interleaved components (x: 3 per row, owned then halo;
+/// One Gauss–Seidel sweep of NC interleaved components (x: NC per row, owned then halo;
 /// inv: 1 / diagonal per component, 0 for a frozen component, which then stays unchanged).
-void sweep3(const CsrPattern &p, const double *vals, const double *diag, const double *b,
-            const double *inv, double *x, bool forward) {
+template <int NC>
+void sweep_nc(const CsrPattern &p, const double *vals, const double *diag, const double *b,
+              const double *inv, double *x, bool forward) {
   const Position *rp = p.row_ptr().data();
   const Index *cols = p.local_cols().data();
   const auto n = static_cast<std::ptrdiff_t>(p.n_rows());
   auto row = [&](std::ptrdiff_t i) {
-    const std::ptrdiff_t i3 = 3 * i;
-    double s0 = b[i3], s1 = b[i3 + 1], s2 = b[i3 + 2];
+    const std::ptrdiff_t ik = NC * i;
+    double s[NC];
+    for (int k = 0; k < NC; ++k)
+      s[k] = b[ik + k];
     for_row(
         rp, cols, p.diag_pos(static_cast<Index>(i)), i,
-        [&](Position k, Index c) {
-          const double v = vals[k];
-          const double *xc = x + 3 * static_cast<std::ptrdiff_t>(c);
-          s0 -= v * xc[0];
-          s1 -= v * xc[1];
-          s2 -= v * xc[2];
+        [&](Position m, Index c) {
+          const double v = vals[m];
+          const double *xc = x + NC * static_cast<std::ptrdiff_t>(c);
+          for (int k = 0; k < NC; ++k)
+            s[k] -= v * xc[k];
         },
         [&] {
-          s0 -= diag[i3] * x[i3];
-          s1 -= diag[i3 + 1] * x[i3 + 1];
-          s2 -= diag[i3 + 2] * x[i3 + 2];
+          for (int k = 0; k < NC; ++k)
+            s[k] -= diag[ik + k] * x[ik + k];
         });
-    x[i3] += s0 * inv[i3];
-    x[i3 + 1] += s1 * inv[i3 + 1];
-    x[i3 + 2] += s2 * inv[i3 + 2];
+    for (int k = 0; k < NC; ++k)
+      x[ik + k] += s[k] * inv[ik + k];
   };
   if (forward) {
     for (std::ptrdiff_t i = 0; i < n; ++i)
@@ -61,6 +61,95 @@ void sweep3(const CsrPattern &p, const double *vals, const double *diag, const d
       row(i);
   }
 }
+
+/// Σ_i |b − A x| per component (NC interleaved, halo of x current; not summed over ranks).
+template <int NC>
+void residual_nc(const CsrPattern &p, const double *vals, const double *diag, const double *b,
+                 const double *x, double *r) {
+  const Position *rp = p.row_ptr().data();
+  const Index *cols = p.local_cols().data();
+  const auto n = static_cast<std::ptrdiff_t>(p.n_rows());
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    double s[NC];
+    for (int k = 0; k < NC; ++k)
+      s[k] = b[NC * i + k];
+    for_row(
+        rp, cols, p.diag_pos(static_cast<Index>(i)), i,
+        [&](Position m, Index c) {
+          const double v = vals[m];
+          for (int k = 0; k < NC; ++k)
+            s[k] -= v * x[NC * static_cast<std::ptrdiff_t>(c) + k];
+        },
+        [&] {
+          for (int k = 0; k < NC; ++k)
+            s[k] -= diag[NC * i + k] * x[NC * i + k];
+        });
+    for (int k = 0; k < NC; ++k)
+      r[k] += std::abs(s[k]);
+  }
+}
+
+/// The sweeps of solve_components on the nc = NC gathered components: sweeps `per_check` at a
+/// time, then the residual; a converged component is frozen (inverse diagonal 0), so it keeps
+/// the sweeps and the result it would have had alone.
+template <int NC> struct ComponentSweeps {
+  const CsrPattern &p;
+  const CsrHalo &halo;
+  const double *vals, *diag, *b;
+  double *inv, *x;
+  std::size_t x_size;
+
+  void run(const SolverOptions &o, SolveReport *rep, bool *running, const double *norm_factor) {
+    const auto n = static_cast<std::size_t>(p.n_rows());
+    auto done = [&](int k, double r, int it) {
+      return it >= o.min_iter && (r < o.tolerance || r < o.rel_tol * rep[k].initial_residual);
+    };
+    auto freeze = [&](int k) {
+      running[k] = false;
+      for (std::size_t i = 0; i < n; ++i)
+        inv[NC * i + static_cast<std::size_t>(k)] = 0.0;
+    };
+    for (int k = 0; k < NC; ++k) {
+      if (running[k] && done(k, rep[k].initial_residual, 0)) {
+        rep[k].converged = true;
+        rep[k].reason = "initial residual below tolerance";
+        freeze(k);
+      }
+    }
+    const std::span<double> xs(x, x_size);
+    const int per_check = std::max(1, o.n_sweeps);
+    int it = 0;
+    auto any = [&] {
+      bool a = false;
+      for (int k = 0; k < NC; ++k)
+        a = a || running[k];
+      return a;
+    };
+    while (any() && it < o.max_iter) {
+      const int sweeps = std::min(per_check, o.max_iter - it);
+      for (int s = 0; s < sweeps; ++s) {
+        sweep_nc<NC>(p, vals, diag, b, inv, x, true);
+        halo.exchange(xs, NC);
+        sweep_nc<NC>(p, vals, diag, b, inv, x, false);
+        halo.exchange(xs, NC);
+      }
+      it += sweeps;
+      double r[NC] = {};
+      residual_nc<NC>(p, vals, diag, b, x, r);
+      detail::sum_over_ranks(p, r, NC, "SmoothSolver");
+      for (int k = 0; k < NC; ++k) {
+        if (!running[k])
+          continue;
+        rep[k].iterations = it;
+        rep[k].final_residual = r[k] / norm_factor[k];
+        if (!std::isfinite(rep[k].final_residual))
+          throw RunError("linear solve for '" + rep[k].field + "' diverged (NaN/Inf), symgs");
+        if (done(k, rep[k].final_residual, it))
+          freeze(k);
+      }
+    }
+  }
+};
 
 } // namespace
 
@@ -138,8 +227,7 @@ SmoothSolver::solve_components(const CsrMatrix &a, std::span<const double> diag,
     }
   }
   detail::sum_over_ranks(p, flags, 12, "SmoothSolver");
-  double norm_factor[3];
-  std::array<bool, 3> running{};
+  double norm_factor[3] = {1.0, 1.0, 1.0};
   for (std::size_t k = 0; k < 3; ++k) {
     if (!active[k])
       continue;
@@ -151,67 +239,58 @@ SmoothSolver::solve_components(const CsrMatrix &a, std::span<const double> diag,
     if (!std::isfinite(rep[k].initial_residual))
       throw RunError("linear solve for '" + rep[k].field + "': matrix or source is not finite");
   }
-  auto done = [&](std::size_t k, double r, int it) {
-    return it >= o.min_iter && (r < o.tolerance || r < o.rel_tol * rep[k].initial_residual);
-  };
-  // A component that has converged is frozen (inverse diagonal 0): it keeps the sweeps and the
-  // result it would have had alone.
-  auto freeze = [&](std::size_t k) {
-    running[k] = false;
-    for (std::size_t i = 0; i < n; ++i)
-      inv3_[3 * i + k] = 0.0;
-  };
-  for (std::size_t k = 0; k < 3; ++k) {
-    running[k] = active[k];
-    if (active[k] && done(k, rep[k].initial_residual, 0)) {
-      rep[k].converged = true;
-      rep[k].reason = "initial residual below tolerance";
-      freeze(k);
-    }
-  }
   const auto t1 = std::chrono::steady_clock::now();
   const double setup = std::chrono::duration<double>(t1 - t0).count();
-  const int per_check = std::max(1, o.n_sweeps);
-  int it = 0;
-  auto any = [&] { return running[0] || running[1] || running[2]; };
-  while (any() && it < o.max_iter) {
-    const int sweeps = std::min(per_check, o.max_iter - it);
-    for (int s = 0; s < sweeps; ++s) {
-      sweep3(p, vals, diag.data(), b.data(), inv3_.data(), xs.data(), true);
-      halo_.exchange(xs, 3);
-      sweep3(p, vals, diag.data(), b.data(), inv3_.data(), xs.data(), false);
-      halo_.exchange(xs, 3);
-    }
-    it += sweeps;
-    double r[3] = {0.0, 0.0, 0.0};
-    for (std::size_t i = 0; i < n; ++i) {
-      double s[3] = {b[3 * i], b[3 * i + 1], b[3 * i + 2]};
-      for_row(
-          rp, cols, p.diag_pos(static_cast<Index>(i)), static_cast<std::ptrdiff_t>(i),
-          [&](Position k, Index c) {
-            const double v = vals[k];
-            for (std::size_t m = 0; m < 3; ++m)
-              s[m] -= v * xs[3 * static_cast<std::size_t>(c) + m];
-          },
-          [&] {
-            for (std::size_t m = 0; m < 3; ++m)
-              s[m] -= diag[3 * i + m] * xs[3 * i + m];
-          });
-      for (std::size_t m = 0; m < 3; ++m)
-        r[m] += std::abs(s[m]);
-    }
-    detail::sum_over_ranks(p, r, 3, "SmoothSolver");
-    for (std::size_t k = 0; k < 3; ++k) {
-      if (!running[k])
-        continue;
-      rep[k].iterations = it;
-      rep[k].final_residual = r[k] / norm_factor[k];
-      if (!std::isfinite(rep[k].final_residual))
-        throw RunError("linear solve for '" + rep[k].field + "' diverged (NaN/Inf), symgs");
-      if (done(k, rep[k].final_residual, it))
-        freeze(k);
-    }
+  // The sweeps read and update only the active components (a 2-D momentum equation sweeps two,
+  // not three): gathered into nc consecutive values per row, unless all three are active.
+  std::size_t comp[3];
+  std::size_t nc = 0;
+  for (std::size_t k = 0; k < 3; ++k)
+    if (active[k])
+      comp[nc++] = k;
+  SolveReport rc[3];
+  bool run_c[3] = {false, false, false};
+  double nf_c[3] = {1.0, 1.0, 1.0};
+  for (std::size_t j = 0; j < nc; ++j) {
+    rc[j] = rep[comp[j]];
+    run_c[j] = true;
+    nf_c[j] = norm_factor[comp[j]];
   }
+  const std::size_t rows_all = n + static_cast<std::size_t>(p.n_halo());
+  const double *dc = diag.data(), *bc = b.data();
+  double *ic = inv3_.data(), *xc = xs.data();
+  if (nc > 0 && nc < 3) {
+    diag_c_.resize(nc * n);
+    b_c_.resize(nc * n);
+    inv_c_.resize(nc * n);
+    xc_.resize(nc * rows_all);
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t j = 0; j < nc; ++j) {
+        diag_c_[nc * i + j] = diag[3 * i + comp[j]];
+        b_c_[nc * i + j] = b[3 * i + comp[j]];
+        inv_c_[nc * i + j] = inv3_[3 * i + comp[j]];
+      }
+    for (std::size_t i = 0; i < rows_all; ++i)
+      for (std::size_t j = 0; j < nc; ++j)
+        xc_[nc * i + j] = xs[3 * i + comp[j]];
+    dc = diag_c_.data();
+    bc = b_c_.data();
+    ic = inv_c_.data();
+    xc = xc_.data();
+  }
+  if (nc == 1)
+    ComponentSweeps<1>{p, halo_, vals, dc, bc, ic, xc, rows_all}.run(o, rc, run_c, nf_c);
+  else if (nc == 2)
+    ComponentSweeps<2>{p, halo_, vals, dc, bc, ic, xc, 2 * rows_all}.run(o, rc, run_c, nf_c);
+  else if (nc == 3)
+    ComponentSweeps<3>{p, halo_, vals, dc, bc, ic, xc, 3 * rows_all}.run(o, rc, run_c, nf_c);
+  if (nc > 0 && nc < 3) {
+    for (std::size_t i = 0; i < rows_all; ++i)
+      for (std::size_t j = 0; j < nc; ++j)
+        xs[3 * i + comp[j]] = xc_[nc * i + j];
+  }
+  for (std::size_t j = 0; j < nc; ++j)
+    rep[comp[j]] = rc[j];
   const double solve = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
   for (std::size_t k = 0; k < 3; ++k) {
     if (!active[k])
