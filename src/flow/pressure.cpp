@@ -172,8 +172,15 @@ std::pair<double, int> IncompressibleSolver::Impl::pressure_corrector(double rel
   }
   grad_p = fv::gradient(p, gradient);
   keep_grad_p_source();
-  for (std::size_t c = 0; c < nc; ++c)
-    u[static_cast<Index>(c)] = hbya[c] - rau[c] * grad_p[c];
+  // The empty direction of a 2-D mesh keeps its value, as in the momentum solve (H/A and ∇p
+  // need not vanish there on a mesh that is not exactly planar, and u_z would drift).
+  for (std::size_t c = 0; c < nc; ++c) {
+    const Vec3 corrected = hbya[c] - rau[c] * grad_p[c];
+    for (int k = 0; k < 3; ++k) {
+      if (solve_component[uz(k)])
+        u[static_cast<Index>(c)][k] = corrected[k];
+    }
+  }
   u.correct_boundary_conditions(u.time());
   if (steady) {
     // One corrector per SIMPLE iteration: H/A, V/A and (V/A)_f are rebuilt by the next
