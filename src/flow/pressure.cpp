@@ -13,8 +13,8 @@ std::size_t uz(Index i) { return static_cast<std::size_t>(i); }
 
 } // namespace
 
-std::pair<double, int> IncompressibleSolver::Impl::pressure_corrector(double relax_p,
-                                                                      bool simplec) {
+std::pair<double, int> IncompressibleSolver::Impl::pressure_corrector(double relax_p, bool simplec,
+                                                                      bool u_boundaries) {
   using detail::FaceFluxKind;
   const auto &m = fv->mesh();
   const auto nc = uz(m.n_cells());
@@ -181,7 +181,8 @@ std::pair<double, int> IncompressibleSolver::Impl::pressure_corrector(double rel
         u[static_cast<Index>(c)][k] = corrected[k];
     }
   }
-  u.correct_boundary_conditions(u.time());
+  if (u_boundaries)
+    u.correct_boundary_conditions(u.time());
   if (steady) {
     // One corrector per SIMPLE iteration: H/A, V/A and (V/A)_f are rebuilt by the next
     // predict_flux, so they are not kept through the momentum assembly (56 B per cell).

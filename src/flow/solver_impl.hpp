@@ -95,7 +95,9 @@ struct IncompressibleSolver::Impl {
   std::pair<double, int> momentum(double alpha, bool solve);
   /// One pressure corrector (with its non-orthogonal correctors); returns the first initial
   /// residual and the iterations. `relax_p` < 1 relaxes the pressure (SIMPLE).
-  std::pair<double, int> pressure_corrector(double relax_p, bool simplec);
+  /// u_boundaries false: u's boundary values are left to the caller (an accelerated SIMPLE
+  /// iteration sets u again from the mixed state, and refreshes them then).
+  std::pair<double, int> pressure_corrector(double relax_p, bool simplec, bool u_boundaries = true);
   /// H/A and V/A per cell, the predicted face flux F* (internal, processor and pressure faces)
   /// and (V/A)_f of the pressure equation; SIMPLEC uses V/(A − ΣH).
   void predict_flux(bool simplec);

@@ -58,7 +58,7 @@ StepReport IncompressibleSolver::Impl::simple_iteration() {
     pack_state(state_x);
   const auto [ru, iu] = momentum(settings.relax_u, true);
   const bool simplec = settings.algorithm == Algorithm::simplec;
-  const auto [rp, ip] = pressure_corrector(settings.relax_p, simplec);
+  const auto [rp, ip] = pressure_corrector(settings.relax_p, simplec, !accelerated);
   r.residual_u = ru;
   r.residual_p = rp;
   r.linear_iterations_u = iu;

@@ -18,8 +18,8 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 /// out = A y for NC interleaved components, A_k = off-diagonals of `vals` + diag[NC i + k]
 /// (entries left of the diagonal, the diagonal, entries right of it: the same order for every
 /// NC, so that one component of a 3-component product equals the scalar product bit for bit);
-/// dot[k] += Σ rhat_k · out_k.
-template <int NC>
+/// dot[k] += Σ rhat_k · out_k, and with SelfDot also dot[NC + k] += Σ out_k · out_k.
+template <int NC, bool SelfDot = false>
 void multiply(const CsrPattern &p, const double *vals, const double *diag, const double *y,
               double *out, const double *rhat, double *dot) {
   const Position *rp = p.row_ptr().data();
@@ -39,6 +39,8 @@ void multiply(const CsrPattern &p, const double *vals, const double *diag, const
     for (int k = 0; k < NC; ++k) {
       out[NC * i + k] = s[k];
       dot[k] += rhat[NC * i + k] * s[k];
+      if constexpr (SelfDot)
+        dot[NC + k] += s[k] * s[k];
     }
   }
 }
@@ -233,10 +235,7 @@ void BicgstabSolver::run(const CsrMatrix &a, const double *diag, std::span<const
     if (half) {
       precond_.apply(a, r_.data(), y_.data());
       halo_.exchange(std::span<double>(y_), NC);
-      multiply<NC>(p, vals, diag, y_.data(), t_.data(), r_.data(), tt);
-      for (std::size_t i = 0; i < n; ++i)
-        for (int k = 0; k < NC; ++k)
-          tt[NC + k] += t_[NC * i + k] * t_[NC * i + k];
+      multiply<NC, true>(p, vals, diag, y_.data(), t_.data(), r_.data(), tt); // (t, s), (t, t)
       detail::sum_over_ranks(p, tt, 2 * NC, "BicgstabSolver");
     }
     for (int k = 0; k < NC; ++k) {
