@@ -87,6 +87,7 @@ std::pair<double, int> IncompressibleSolver::Impl::momentum(double alpha, bool s
     u_eqn_store->set_zero();
   }
   auto &eqn = *u_eqn_store;
+  eqn.assembled_components = solve_component; // a 2-D mesh's out-of-plane u is not solved
   {
     const bool lap_grad = laplacian.correction != fv::LaplacianScheme::Correction::uncorrected;
     std::vector<Mat3> grad_u;

@@ -31,8 +31,9 @@ FvMatrix<T>::FvMatrix(VolField<T> &psi, linalg::CsrMatrix &offdiag)
 
 template <class T>
 FvMatrix<T>::FvMatrix(const FvMatrix &o)
-    : diag(o.diag), source(o.source), boundary_diag(o.boundary_diag), psi_(o.psi_),
-      n_faces_(o.n_faces_), upper_(o.upper_), lower_(o.lower_) {
+    : diag(o.diag), source(o.source), boundary_diag(o.boundary_diag),
+      assembled_components(o.assembled_components), psi_(o.psi_), n_faces_(o.n_faces_),
+      upper_(o.upper_), lower_(o.lower_) {
   if (o.ext_ != nullptr) {
     upper_.resize(n_faces_);
     lower_.resize(n_faces_);

@@ -6,6 +6,7 @@
 #include "vtank/linalg/csr_matrix.hpp"
 #include "vtank/linalg/linear_solver.hpp"
 
+#include <array>
 #include <span>
 #include <vector>
 
@@ -36,6 +37,12 @@ public:
   /// Component-wise boundary diagonal, one entry per cell of fv_mesh().boundary_cells() (the
   /// only cells where it is non-zero): 24 B per boundary cell instead of per cell.
   std::vector<T> boundary_diag;
+  /// Vector equations: the components whose explicit face terms (the deferred convection
+  /// correction, the non-orthogonal Laplacian correction on coupled faces) fvm::add_div and
+  /// fvm::add_laplacian assemble; a component set false gets none of them in its source (the
+  /// out-of-plane velocity of a 2-D mesh, which is not solved). Kept by set_zero(); all by
+  /// default. Scalar equations have one component, always assembled.
+  std::array<bool, 3> assembled_components{true, true, true};
 
   /// Off-diagonals of coupled face i (index into FvMesh::coupled_faces()): a(owner, nbr) and
   /// a(nbr, owner). lower(i) is 0 for a halo neighbour when the values live in a CsrMatrix.

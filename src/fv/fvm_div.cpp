@@ -42,8 +42,13 @@ void div_impl(FvMatrix<T> &a, const fv::FaceScalars &flux, const fv::ConvectionS
     const Vec3 dcd = m.cell_centre(d) - m.cell_centre(c);
     const Vec3 dcf = xf - m.cell_centre(c), ddf = xf - m.cell_centre(d);
     fv::FaceStencil stencils[nc];
+    int assembled[nc];
+    std::size_t n_assembled = 0;
     for (int k = 0; k < nc; ++k) {
-      fv::FaceStencil &s = stencils[k];
+      if (nc > 1 && !a.assembled_components[uz(k)])
+        continue; // no correction for it (e.g. the out-of-plane velocity of a 2-D mesh)
+      assembled[n_assembled] = k;
+      fv::FaceStencil &s = stencils[n_assembled++];
       s.phi_c = component(x[uz(c)], k);
       s.phi_d = component(x[uz(d)], k);
       s.w_c = from_owner ? fv.weight(f) : 1.0 - fv.weight(f);
@@ -58,10 +63,11 @@ void div_impl(FvMatrix<T> &a, const fv::FaceScalars &flux, const fv::ConvectionS
       }
     }
     double phi_f_minus_phi_c[nc];
-    scheme.corrections(stencils, phi_f_minus_phi_c);
+    scheme.corrections(std::span<const fv::FaceStencil>(stencils, n_assembled),
+                       std::span<double>(phi_f_minus_phi_c, n_assembled));
     T corr{};
-    for (int k = 0; k < nc; ++k)
-      fv::FieldTraits<T>::set_component(corr, k, F * phi_f_minus_phi_c[k]);
+    for (std::size_t j = 0; j < n_assembled; ++j)
+      fv::FieldTraits<T>::set_component(corr, assembled[j], F * phi_f_minus_phi_c[j]);
     a.source[uz(o)] -= corr;
     if (n_owned)
       a.source[uz(n)] += corr;

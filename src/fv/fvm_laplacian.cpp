@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <type_traits>
 
 namespace vtank::fv {
 
@@ -48,9 +49,9 @@ void laplacian_impl(FvMatrix<T> &a, const Gamma &gamma, VolField<T> &psi,
   const bool correct = scheme.correction != fv::LaplacianScheme::Correction::uncorrected;
   if (correct && g.size() < uz(m.n_total_cells()))
     throw RunError("fvm::laplacian: the corrected scheme needs the gradient of all cells");
-  const double lambda = scheme.correction == fv::LaplacianScheme::Correction::limited
-                            ? (scheme.limit >= 1.0 ? 1e300 : scheme.limit / (1.0 - scheme.limit))
-                            : 1e300;
+  const bool limited =
+      scheme.correction == fv::LaplacianScheme::Correction::limited && scheme.limit < 1.0;
+  const double lambda = limited ? scheme.limit / (1.0 - scheme.limit) : 1e300;
   const auto faces = fv.coupled_faces();
   const auto &x = psi.values();
   for (std::size_t i = 0; i < faces.size(); ++i) {
@@ -65,12 +66,24 @@ void laplacian_impl(FvMatrix<T> &a, const Gamma &gamma, VolField<T> &psi,
     if (!correct)
       continue;
     const double w = fv.weight(f);
-    const fv::Gradient<T> gface = w * g[uz(o)] + (1.0 - w) * g[uz(n)];
-    T corr = gf * fv::dot_grad(gface, fv.correction(f));
-    const double orth = magnitude(T(coef * (x[uz(n)] - x[uz(o)])));
-    const double cm = magnitude(corr);
-    if (cm > lambda * orth)
-      corr = T(corr * (lambda * orth / cm));
+    T corr{};
+    if constexpr (std::is_same_v<T, Vec3>) {
+      // Row by row, the components the matrix assembles (FvMatrix::assembled_components).
+      const Vec3 &k = fv.correction(f);
+      for (int c = 0; c < 3; ++c) {
+        if (a.assembled_components[uz(c)])
+          corr[c] = gf * (w * g[uz(o)].row(c) + (1.0 - w) * g[uz(n)].row(c)).dot(k.transpose());
+      }
+    } else {
+      const fv::Gradient<T> gface = w * g[uz(o)] + (1.0 - w) * g[uz(n)];
+      corr = gf * fv::dot_grad(gface, fv.correction(f));
+    }
+    if (limited) {
+      const double orth = magnitude(T(coef * (x[uz(n)] - x[uz(o)])));
+      const double cm = magnitude(corr);
+      if (cm > lambda * orth)
+        corr = T(corr * (lambda * orth / cm));
+    }
     a.source[uz(o)] -= corr;
     if (n_owned)
       a.source[uz(n)] += corr;

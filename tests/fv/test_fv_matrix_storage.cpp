@@ -159,6 +159,46 @@ TEST(FvMatrixStorage, CompactBoundaryDiagonalAndSharedOffDiagonalsGiveTheSameMat
   EXPECT_NE(own.upper(0), 0.0);
 }
 
+TEST(FvMatrixStorage, AComponentLeftOutGetsNoExplicitFaceCorrections) {
+  // A distorted mesh (non-orthogonal: the Laplacian's correction is active) and a field whose
+  // every component varies, so that each scheme's deferred correction is non-zero.
+  const auto m =
+      mesh::distort_mesh(mesh::box_mesh(Vec3::Zero(), Vec3::Ones(), {5, 4, 3}), 0.15, 13u);
+  const FvMesh fv(m);
+  const auto flux = swirl_flux(m);
+  VectorField u(fv, "U");
+  set_conditions(u, flux);
+  const auto grad = gradient(u, GradientScheme{});
+  for (const char *name : {"central", "linear_upwind", "van_leer"}) {
+    const auto scheme = make_convection_scheme(name);
+    FvMatrix<Vec3> all(u), without_z(u);
+    without_z.assembled_components = {true, true, false};
+    for (auto *eqn : {&all, &without_z}) {
+      fvm::add_div(*eqn, flux, *scheme, grad);
+      fvm::add_laplacian(*eqn, -0.05, LaplacianScheme{}, grad);
+    }
+    // The matrix and the assembled components' sources are those of the full assembly, bit
+    // for bit; the left-out component's source lacks the coupled faces' corrections.
+    EXPECT_EQ(without_z.diag, all.diag) << name;
+    EXPECT_EQ(without_z.boundary_diag, all.boundary_diag) << name;
+    for (std::size_t i = 0; i < all.n_off_diag(); ++i) {
+      ASSERT_EQ(without_z.upper(i), all.upper(i)) << name;
+      ASSERT_EQ(without_z.lower(i), all.lower(i)) << name;
+    }
+    double z_difference = 0.0;
+    for (std::size_t c = 0; c < all.source.size(); ++c) {
+      ASSERT_EQ(without_z.source[c].x(), all.source[c].x()) << name << " cell " << c;
+      ASSERT_EQ(without_z.source[c].y(), all.source[c].y()) << name << " cell " << c;
+      z_difference = std::max(z_difference, std::abs(without_z.source[c].z() - all.source[c].z()));
+    }
+    EXPECT_GT(z_difference, 1e-6) << name;
+    // Kept through set_zero() and copies.
+    without_z.set_zero();
+    const FvMatrix<Vec3> copy = without_z;
+    EXPECT_FALSE(copy.assembled_components[2]);
+  }
+}
+
 TEST(FvMatrixStorage, TwoFacesBetweenTheSameCellsKeepOwnOffDiagonals) {
   // Two hexahedra whose common quadrilateral is split into two triangles: two faces, one
   // matrix entry pair, so the off-diagonals cannot live in the CsrMatrix.
