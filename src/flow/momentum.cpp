@@ -92,10 +92,10 @@ std::pair<double, int> IncompressibleSolver::Impl::momentum(double alpha, bool s
     const bool lap_grad = laplacian.correction != fv::LaplacianScheme::Correction::uncorrected;
     std::vector<Mat3> grad_u;
     if (convection->needs_gradient() || lap_grad)
-      grad_u = fv::gradient(u, gradient);
+      grad_u = fv::gradient(u, gradient, solve_component); // its rows the equation assembles
     fvm::add_div(eqn, flux, *convection, grad_u);
     if (lap_grad && laplacian.gradient != gradient)
-      grad_u = fv::gradient(u, laplacian.gradient);
+      grad_u = fv::gradient(u, laplacian.gradient, solve_component);
     fvm::add_laplacian(eqn, -nu, laplacian, grad_u); // − ∫ ν ∇²u dV, into eqn
   }
   // Allocated after ∇u is freed (steady runs release them in predict_flux).

@@ -48,6 +48,10 @@ FvMesh::FvMesh(const mesh::PolyMesh &m) : mesh_(&m) {
         non_empty_ranges_.emplace_back(patch.start, patch.end());
     }
   }
+  // Front and back of a one-layer slab cancel exactly on extruded meshes: nothing to add then.
+  if (std::all_of(empty_area_sums_.begin(), empty_area_sums_.end(),
+                  [](const Vec3 &a) { return a.isZero(0.0); }))
+    std::vector<Vec3>().swap(empty_area_sums_);
   // Boundary-condition cells: owners of faces on patches that carry a condition.
   boundary_slot_.assign(uz(m.n_faces() - m.n_internal_faces()), -1);
   for (Index p = 0; p < static_cast<Index>(m.patches().size()); ++p) {

@@ -66,8 +66,8 @@ public:
   }
   /// Σ S_f over the empty-patch faces of each owned cell [m²] (zero for the single layer of a
   /// 2-D slab, whose front and back cancel; not for a slab split across its thickness); empty
-  /// when the mesh has no empty patch. A Gauss sum adds φ_P times this instead of visiting
-  /// faces whose value is the owner's.
+  /// when the mesh has no empty patch or every sum is exactly zero. A Gauss sum adds φ_P times
+  /// this instead of visiting faces whose value is the owner's.
   [[nodiscard]] const std::vector<Vec3> &empty_area_sums() const { return empty_area_sums_; }
 
   /// Owned cells with a face on a non-coupled, non-empty patch, ascending: the rows of

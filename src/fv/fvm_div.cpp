@@ -65,7 +65,7 @@ void div_impl(FvMatrix<T> &a, const fv::FaceScalars &flux, const fv::ConvectionS
     double phi_f_minus_phi_c[nc];
     scheme.corrections(std::span<const fv::FaceStencil>(stencils, n_assembled),
                        std::span<double>(phi_f_minus_phi_c, n_assembled));
-    T corr{};
+    T corr = fv::FieldTraits<T>::zero(); // (T{} leaves an Eigen vector uninitialised)
     for (std::size_t j = 0; j < n_assembled; ++j)
       fv::FieldTraits<T>::set_component(corr, assembled[j], F * phi_f_minus_phi_c[j]);
     a.source[uz(o)] -= corr;

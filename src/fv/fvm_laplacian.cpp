@@ -66,7 +66,7 @@ void laplacian_impl(FvMatrix<T> &a, const Gamma &gamma, VolField<T> &psi,
     if (!correct)
       continue;
     const double w = fv.weight(f);
-    T corr{};
+    T corr = fv::FieldTraits<T>::zero();
     if constexpr (std::is_same_v<T, Vec3>) {
       // Row by row, the components the matrix assembles (FvMatrix::assembled_components).
       const Vec3 &k = fv.correction(f);

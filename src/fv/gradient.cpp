@@ -27,11 +27,14 @@ void add_empty_faces(const FvMesh &fv, std::span<const double> cells, std::vecto
   for (std::size_t c = 0; c < area.size(); ++c)
     g[c] += cells[c] * area[c];
 }
-void add_empty_faces(const FvMesh &fv, std::span<const Vec3> cells, std::vector<Mat3> &g) {
+void add_empty_faces(const FvMesh &fv, std::span<const Vec3> cells, std::vector<Mat3> &g,
+                     const std::array<bool, 3> &rows) {
   const auto &area = fv.empty_area_sums();
   for (std::size_t c = 0; c < area.size(); ++c) {
-    for (int k = 0; k < 3; ++k)
-      g[c].row(k) += (cells[c][k] * area[c]).transpose();
+    for (int k = 0; k < 3; ++k) {
+      if (rows[uz(k)])
+        g[c].row(k) += (cells[c][k] * area[c]).transpose();
+    }
   }
 }
 
@@ -173,15 +176,18 @@ void limit(const FvMesh &fv, std::span<const double> cells, std::span<const doub
 /// per-component copies. Same operations per component as least_squares(), so the result equals
 /// three scalar gradients bit for bit.
 std::vector<Mat3> least_squares_vector(const FvMesh &fv, std::span<const Vec3> cells,
-                                       std::span<const Vec3> boundary) {
+                                       std::span<const Vec3> boundary,
+                                       const std::array<bool, 3> &rows) {
   const auto &m = fv.mesh();
   const auto &inverse = fv.least_squares_inverse();
   std::vector<Mat3> g(cells.size(), Mat3::Zero()); // column k: the right side of component k
   auto add = [&](Index c, const Vec3 &x, const Vec3 &value) {
     const Vec3 d = x - m.cell_centre(c);
     const double w = 1.0 / d.squaredNorm();
-    for (int k = 0; k < 3; ++k)
-      g[uz(c)].col(k) += w * (value[k] - cells[uz(c)][k]) * d;
+    for (int k = 0; k < 3; ++k) {
+      if (rows[uz(k)])
+        g[uz(c)].col(k) += w * (value[k] - cells[uz(c)][k]) * d;
+    }
   };
   for_each_non_empty_face(fv, [&](Index f) {
     const Index n = fv.nbr(f), o = m.owner(f);
@@ -194,8 +200,10 @@ std::vector<Mat3> least_squares_vector(const FvMesh &fv, std::span<const Vec3> c
     }
   });
   for (Index c = 0; c < m.n_cells(); ++c) {
-    Mat3 r;
+    Mat3 r = Mat3::Zero();
     for (int k = 0; k < 3; ++k) {
+      if (!rows[uz(k)])
+        continue;
       const Vec3 rhs = g[uz(c)].col(k);
       const Vec3 gk = inverse[uz(c)] * rhs;
       r.row(k) = gk.transpose();
@@ -209,13 +217,16 @@ std::vector<Mat3> least_squares_vector(const FvMesh &fv, std::span<const Vec3> c
 /// Unlimited Gauss-linear gradient of three components in one face pass; the same operations per
 /// component as gauss_linear(), so equal to three scalar gradients bit for bit.
 std::vector<Mat3> gauss_linear_vector(const FvMesh &fv, std::span<const Vec3> cells,
-                                      std::span<const Vec3> boundary) {
+                                      std::span<const Vec3> boundary,
+                                      const std::array<bool, 3> &rows) {
   const auto &m = fv.mesh();
   std::vector<Mat3> g(cells.size(), Mat3::Zero());
   for_each_non_empty_face(fv, [&](Index f) {
     const Index o = m.owner(f), n = fv.nbr(f);
     const Vec3 &s = m.face_area(f);
     for (int k = 0; k < 3; ++k) {
+      if (!rows[uz(k)])
+        continue;
       double phi_f = 0.0;
       if (n >= 0) {
         const double w = fv.weight(f);
@@ -229,7 +240,7 @@ std::vector<Mat3> gauss_linear_vector(const FvMesh &fv, std::span<const Vec3> ce
         g[uz(n)].row(k) -= flux.transpose();
     }
   });
-  add_empty_faces(fv, cells, g);
+  add_empty_faces(fv, cells, g, rows);
   for (Index c = 0; c < m.n_cells(); ++c)
     g[uz(c)] /= m.cell_volume(c);
   fv.exchange(std::span<double>(g.data()->data(), g.size() * 9), 9);
@@ -239,9 +250,10 @@ std::vector<Mat3> gauss_linear_vector(const FvMesh &fv, std::span<const Vec3> ce
 /// gauss_skew_corrected() of three components: least-squares gradients (one pass) for the
 /// skewness correction, then one Gauss pass.
 std::vector<Mat3> gauss_skew_corrected_vector(const FvMesh &fv, std::span<const Vec3> cells,
-                                              std::span<const Vec3> boundary) {
+                                              std::span<const Vec3> boundary,
+                                              const std::array<bool, 3> &rows) {
   const auto &m = fv.mesh();
-  const std::vector<Mat3> ls = least_squares_vector(fv, cells, boundary);
+  const std::vector<Mat3> ls = least_squares_vector(fv, cells, boundary, rows);
   std::vector<Mat3> g(cells.size(), Mat3::Zero());
   for_each_non_empty_face(fv, [&](Index f) {
     const Index o = m.owner(f), n = fv.nbr(f);
@@ -258,9 +270,14 @@ std::vector<Mat3> gauss_skew_corrected_vector(const FvMesh &fv, std::span<const 
     if (n >= 0 && n < m.n_cells())
       g[uz(n)] -= flux;
   });
-  add_empty_faces(fv, cells, g);
-  for (Index c = 0; c < m.n_cells(); ++c)
+  add_empty_faces(fv, cells, g, rows);
+  for (Index c = 0; c < m.n_cells(); ++c) {
     g[uz(c)] /= m.cell_volume(c);
+    for (int k = 0; k < 3; ++k) {
+      if (!rows[uz(k)])
+        g[uz(c)].row(k).setZero(); // computed with the others in one product, not wanted
+    }
+  }
   fv.exchange(std::span<double>(g.data()->data(), g.size() * 9), 9);
   return g;
 }
@@ -330,21 +347,24 @@ std::vector<Vec3> gradient<double>(const VolField<double> &phi, const GradientSc
 }
 
 std::vector<Mat3> gradient_of(const FvMesh &fv, std::span<const Vec3> cells,
-                              std::span<const Vec3> boundary, const GradientScheme &s) {
+                              std::span<const Vec3> boundary, const GradientScheme &s,
+                              std::array<bool, 3> rows) {
   if (s.limiter == GradientScheme::Limiter::none) {
     switch (s.method) {
     case GradientScheme::Method::least_squares:
-      return least_squares_vector(fv, cells, boundary);
+      return least_squares_vector(fv, cells, boundary, rows);
     case GradientScheme::Method::gauss_skew_corrected:
-      return gauss_skew_corrected_vector(fv, cells, boundary);
+      return gauss_skew_corrected_vector(fv, cells, boundary, rows);
     case GradientScheme::Method::gauss_linear:
       break;
     }
-    return gauss_linear_vector(fv, cells, boundary);
+    return gauss_linear_vector(fv, cells, boundary, rows);
   }
   std::vector<Mat3> g(cells.size(), Mat3::Zero());
   std::vector<double> ck(cells.size()), bk(boundary.size());
   for (int k = 0; k < 3; ++k) {
+    if (!rows[uz(k)])
+      continue;
     for (std::size_t c = 0; c < cells.size(); ++c)
       ck[c] = cells[c][k];
     for (std::size_t j = 0; j < boundary.size(); ++j)
@@ -357,11 +377,16 @@ std::vector<Mat3> gradient_of(const FvMesh &fv, std::span<const Vec3> cells,
 }
 
 template <> std::vector<Mat3> gradient<Vec3>(const VolField<Vec3> &u, const GradientScheme &s) {
+  return gradient(u, s, {true, true, true});
+}
+
+std::vector<Mat3> gradient(const VolField<Vec3> &u, const GradientScheme &s,
+                           std::array<bool, 3> rows) {
   const auto &m = u.fv_mesh().mesh();
   std::vector<Vec3> b(uz(m.n_boundary_faces()));
   for (Index f = m.n_internal_faces(); f < m.n_faces(); ++f)
     b[uz(f - m.n_internal_faces())] = u.boundary_value(f);
-  return gradient_of(u.fv_mesh(), u.values(), b, s);
+  return gradient_of(u.fv_mesh(), u.values(), b, s, rows);
 }
 
 } // namespace vtank::fv

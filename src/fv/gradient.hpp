@@ -2,6 +2,7 @@
 /// Cell gradients: Gauss with linear interpolation, least squares; optional cell or face limiter.
 #include "vtank/fv/vol_field.hpp"
 
+#include <array>
 #include <string_view>
 
 namespace vtank::fv {
@@ -42,9 +43,13 @@ template <class T>
                                             const GradientScheme &s);
 /// Three components at once (cells: n_total_cells, boundary: n_boundary_faces values), row k of
 /// each Mat3 = ∇ of component k; equal to three scalar gradient_of calls bit for bit, but the
-/// unlimited schemes make one pass over the faces (faster than three).
+/// unlimited schemes make one pass over the faces (faster than three). rows[k] false: row k is
+/// zero and not computed (the out-of-plane velocity of a 2-D mesh, which is not solved).
 [[nodiscard]] std::vector<Mat3> gradient_of(const FvMesh &fv, std::span<const Vec3> cells,
-                                            std::span<const Vec3> boundary,
-                                            const GradientScheme &s);
+                                            std::span<const Vec3> boundary, const GradientScheme &s,
+                                            std::array<bool, 3> rows = {true, true, true});
+/// gradient() of a vector field for the components with rows[k] true (the others' rows zero).
+[[nodiscard]] std::vector<Mat3> gradient(const VolField<Vec3> &u, const GradientScheme &s,
+                                         std::array<bool, 3> rows);
 
 } // namespace vtank::fv

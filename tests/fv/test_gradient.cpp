@@ -172,7 +172,13 @@ TEST(Gradient, EmptyFacesCountWithTheOwnerValue) {
     const auto m = mesh::box_mesh(Vec3::Zero(), Vec3(1.0, 0.8, 0.2), {6, 5, layers},
                                   mesh::CellKind::hexahedra, {1.6, 0.6, 1.3}, true);
     const FvMesh fv(m);
-    ASSERT_FALSE(fv.empty_area_sums().empty());
+    // One layer: front and back cancel (to rounding; exactly zero sums are not kept at all);
+    // more layers: they do not.
+    if (layers > 1) {
+      ASSERT_FALSE(fv.empty_area_sums().empty());
+    }
+    for (std::size_t c = 0; layers == 1 && c < fv.empty_area_sums().size(); ++c)
+      ASSERT_LT(fv.empty_area_sums()[c].norm(), 1e-14) << c;
     const auto phi = sampled(fv, [](const Vec3 &x) {
       return std::sin(3.0 * x.x()) + x.y() * x.y() + 4.0 * x.z() * x.x();
     });
