@@ -143,8 +143,9 @@ void IncompressibleSolver::Impl::predict_flux(bool simplec) {
     std::vector<Vec3> bvals(uz(nb));
     for (Index jf = 0; jf < nb; ++jf)
       bvals[uz(jf)] = face_h[uz(m.owner(m.n_internal_faces() + jf))];
+    // Rows of the solved components (2-D: the out-of-plane one meets S_z = 0 on every face).
     gh = fv::gradient_of(*fv, std::span<const Vec3>(face_h.data(), uz(m.n_total_cells())), bvals,
-                         gradient);
+                         gradient, solve_component);
   }
   for (std::size_t i = 0; i < faces.size(); ++i) {
     const Index f = faces[i], o = m.owner(f), n = fv->nbr(f);
@@ -153,9 +154,12 @@ void IncompressibleSolver::Impl::predict_flux(bool simplec) {
     if (skewed) {
       const Vec3 &sk = skew[i];
       const Vec3 &sf = m.face_area(f);
-      for (int d = 0; d < 3; ++d)
-        hf += sf[d] *
+      for (int d = 0; d < 3; ++d) {
+        if (solve_component[uz(d)])
+          hf +=
+              sf[d] *
               (w * gh[uz(o)].row(d).transpose() + (1.0 - w) * gh[uz(n)].row(d).transpose()).dot(sk);
+      }
     }
     predict(f, w * face_r[uz(o)] + (1.0 - w) * face_r[uz(n)], hf);
   }
