@@ -47,7 +47,12 @@ TEST(KovasznayOrderLong, PolyhedralSlab) {
 
 TEST(TaylorGreenOrderLong, SpaceTriangles) {
   const auto levels =
-      taylor_green_space({.kind = MeshKind::triangles, .dt = 0.005, .t_end = 0.1}, {16, 32, 64});
+      // Relaxed non-final outer iterations, as the wavy-mesh test: unrelaxed ones diverge on
+      // the 64² triangle mesh (docs/flow-verification.md, V8); converged, so the result does
+      // not depend on them.
+      taylor_green_space(
+          {.kind = MeshKind::triangles, .dt = 0.005, .t_end = 0.1, .relax_u = 0.8, .relax_p = 0.5},
+          {16, 32, 64});
   report("taylor-green space triangles bdf2 (long)", levels);
   expect_orders(levels, {.u_l2 = 1.6, .u_linf = 1.6, .p_l2 = 1.4});
 }
