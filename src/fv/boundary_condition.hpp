@@ -5,6 +5,7 @@
 ///   normal gradient ∂φ/∂n = gi ⊙ φ_P + gb        (⊙: component-wise for vectors)
 /// with δ = 1/(n·(x_f − x_P)) the boundary delta coefficient. `fraction` is the prescribed-value
 /// fraction (1 fixed value, 0 gradient type) that weights the non-orthogonal correction.
+#include "vtank/fv/field_traits.hpp"
 #include "vtank/fv/fv_mesh.hpp"
 #include "vtank/fv/patch_value.hpp"
 
@@ -15,9 +16,11 @@
 
 namespace vtank::fv {
 
-/// Coefficients of one patch face (see the file comment).
+/// Coefficients of one patch face (see the file comment); zero by default (`T{}` would leave an
+/// Eigen vector uninitialised).
 template <class T> struct FaceCoeffs {
-  T vi{}, vb{}, gi{}, gb{};
+  T vi = FieldTraits<T>::zero(), vb = FieldTraits<T>::zero(), gi = FieldTraits<T>::zero(),
+    gb = FieldTraits<T>::zero();
   double fraction = 0.0;
 };
 

@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cstring>
+#include <new>
+
 namespace vtank::fv::test {
 namespace {
 
@@ -112,6 +115,18 @@ TEST(BoundaryConditions, MovingWallIsRigidBodyVelocityAndTablesInterpolate) {
   EXPECT_EQ(u.condition(0)->type(), "moving_wall");
   EXPECT_THROW(TimeTable<double>({0.0, 0.0}, {1.0, 2.0}), InputError);
   EXPECT_THROW(TimeTable<double>({0.0, 1.0}, {1.0}), InputError);
+}
+
+// A face no condition has evaluated yet (a patch before set_condition) holds zero coefficients,
+// also for vectors: constructed over memory that held other bytes, every entry must be 0.
+TEST(BoundaryConditions, DefaultFaceCoefficientsAreZero) {
+  alignas(FaceCoeffs<Vec3>) unsigned char buffer[sizeof(FaceCoeffs<Vec3>)];
+  std::memset(buffer, 0xff, sizeof buffer);
+  const auto *c = new (buffer) FaceCoeffs<Vec3>;
+  for (const Vec3 *v : {&c->vi, &c->vb, &c->gi, &c->gb})
+    EXPECT_EQ(*v, Vec3::Zero());
+  EXPECT_EQ(c->fraction, 0.0);
+  c->~FaceCoeffs();
 }
 
 TEST(BoundaryConditions, BadNamesAreInputErrors) {
