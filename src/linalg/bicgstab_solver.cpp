@@ -1,6 +1,7 @@
 #include "vtank/linalg/bicgstab_solver.hpp"
 
 #include "vtank/core/error.hpp"
+#include "vtank/linalg/active_components.hpp"
 #include "vtank/linalg/gauss_seidel.hpp"
 
 #include <algorithm>
@@ -369,32 +370,27 @@ BicgstabSolver::solve_components(const CsrMatrix &a, std::span<const double> dia
   const bool fresh = needs_factor(a, o, true);
   // The active components gathered into nc consecutive values per row (a 2-D momentum
   // equation iterates two, not three).
-  std::size_t comp[3];
-  std::size_t nc = 0;
+  const detail::ActiveComponents ac(active);
   for (std::size_t k = 0; k < 3; ++k) {
     rep[k].field = std::string(field) + "xyz"[k];
     rep[k].method = o.solver + "+" + o.preconditioner;
     rep[k].matrix_updated = active[k];
     rep[k].converged = !active[k];
     rep[k].reason = active[k] ? "" : "component not solved";
-    if (active[k])
-      comp[nc++] = k;
   }
+  const std::size_t nc = ac.nc;
   if (nc == 0)
     return rep;
   const std::size_t nh = static_cast<std::size_t>(pattern_->n_halo());
   diag_c_.resize(nc * n);
   b_c_.resize(nc * n);
   x_c_.resize(nc * (n + nh));
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t j = 0; j < nc; ++j) {
-      diag_c_[nc * i + j] = diag[3 * i + comp[j]];
-      b_c_[nc * i + j] = b[3 * i + comp[j]];
-      x_c_[nc * i + j] = x[3 * i + comp[j]];
-    }
+  ac.gather(diag, diag_c_, n);
+  ac.gather(b, b_c_, n);
+  ac.gather(x, x_c_, n);
   SolveReport rc[3];
   for (std::size_t j = 0; j < nc; ++j)
-    rc[j] = rep[comp[j]];
+    rc[j] = rep[ac.comp[j]];
   const bool all[3] = {true, true, true};
   const std::span<double> xc(x_c_);
   if (nc == 1)
@@ -403,11 +399,9 @@ BicgstabSolver::solve_components(const CsrMatrix &a, std::span<const double> dia
     run<2>(a, diag_c_.data(), b_c_, xc, all, o, rc, fresh);
   else
     run<3>(a, diag_c_.data(), b_c_, xc, all, o, rc, fresh);
-  for (std::size_t j = 0; j < nc; ++j) {
-    rep[comp[j]] = rc[j];
-    for (std::size_t i = 0; i < n; ++i)
-      x[3 * i + comp[j]] = x_c_[nc * i + j];
-  }
+  for (std::size_t j = 0; j < nc; ++j)
+    rep[ac.comp[j]] = rc[j];
+  ac.scatter(x_c_, x, n);
   return rep;
 }
 

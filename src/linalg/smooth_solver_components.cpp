@@ -1,6 +1,7 @@
 // SmoothSolver::solve_components: symmetric Gauss–Seidel on the three components of a vector
 // equation in one pass over the matrix per sweep (smooth_solver.hpp).
 #include "vtank/core/error.hpp"
+#include "vtank/linalg/active_components.hpp"
 #include "vtank/linalg/gauss_seidel.hpp"
 #include "vtank/linalg/smooth_solver.hpp"
 
@@ -243,36 +244,29 @@ SmoothSolver::solve_components(const CsrMatrix &a, std::span<const double> diag,
   const double setup = std::chrono::duration<double>(t1 - t0).count();
   // The sweeps read and update only the active components (a 2-D momentum equation sweeps two,
   // not three): gathered into nc consecutive values per row, unless all three are active.
-  std::size_t comp[3];
-  std::size_t nc = 0;
-  for (std::size_t k = 0; k < 3; ++k)
-    if (active[k])
-      comp[nc++] = k;
+  const detail::ActiveComponents ac(active);
+  const std::size_t nc = ac.nc;
   SolveReport rc[3];
   bool run_c[3] = {false, false, false};
   double nf_c[3] = {1.0, 1.0, 1.0};
   for (std::size_t j = 0; j < nc; ++j) {
-    rc[j] = rep[comp[j]];
+    rc[j] = rep[ac.comp[j]];
     run_c[j] = true;
-    nf_c[j] = norm_factor[comp[j]];
+    nf_c[j] = norm_factor[ac.comp[j]];
   }
   const std::size_t rows_all = n + static_cast<std::size_t>(p.n_halo());
   const double *dc = diag.data(), *bc = b.data();
   double *ic = inv3_.data(), *xc = xs.data();
-  if (nc > 0 && nc < 3) {
+  const bool gathered = nc > 0 && nc < 3;
+  if (gathered) {
     diag_c_.resize(nc * n);
     b_c_.resize(nc * n);
     inv_c_.resize(nc * n);
     xc_.resize(nc * rows_all);
-    for (std::size_t i = 0; i < n; ++i)
-      for (std::size_t j = 0; j < nc; ++j) {
-        diag_c_[nc * i + j] = diag[3 * i + comp[j]];
-        b_c_[nc * i + j] = b[3 * i + comp[j]];
-        inv_c_[nc * i + j] = inv3_[3 * i + comp[j]];
-      }
-    for (std::size_t i = 0; i < rows_all; ++i)
-      for (std::size_t j = 0; j < nc; ++j)
-        xc_[nc * i + j] = xs[3 * i + comp[j]];
+    ac.gather(diag, diag_c_, n);
+    ac.gather(b, b_c_, n);
+    ac.gather(inv3_, inv_c_, n);
+    ac.gather(xs, xc_, rows_all); // the halo rows too: the sweeps read them
     dc = diag_c_.data();
     bc = b_c_.data();
     ic = inv_c_.data();
@@ -284,13 +278,10 @@ SmoothSolver::solve_components(const CsrMatrix &a, std::span<const double> diag,
     ComponentSweeps<2>{p, halo_, vals, dc, bc, ic, xc, 2 * rows_all}.run(o, rc, run_c, nf_c);
   else if (nc == 3)
     ComponentSweeps<3>{p, halo_, vals, dc, bc, ic, xc, 3 * rows_all}.run(o, rc, run_c, nf_c);
-  if (nc > 0 && nc < 3) {
-    for (std::size_t i = 0; i < rows_all; ++i)
-      for (std::size_t j = 0; j < nc; ++j)
-        xs[3 * i + comp[j]] = xc_[nc * i + j];
-  }
+  if (gathered)
+    ac.scatter(xc_, xs, rows_all);
   for (std::size_t j = 0; j < nc; ++j)
-    rep[comp[j]] = rc[j];
+    rep[ac.comp[j]] = rc[j];
   const double solve = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
   for (std::size_t k = 0; k < 3; ++k) {
     if (!active[k])
