@@ -112,18 +112,33 @@ void PolyMesh::check_topology() const {
       }
     }
   }
+  check_patches(patches_);
+}
+
+void PolyMesh::check_patches(const std::vector<Patch> &patches) const {
   Index expected = n_internal_faces();
-  for (const auto &p : patches_) {
+  for (const auto &p : patches) {
     if (p.start != expected || p.size < 0) {
       throw InputError("mesh: patch '" + p.name + "' starts at face " + str(p.start) + " with " +
                        str(p.size) + " faces; expected start " + str(expected));
     }
     expected = p.end();
   }
-  if (expected != nf) {
+  if (expected != n_faces()) {
     throw InputError("mesh: patches cover faces up to " + str(expected) + " but the mesh has " +
-                     str(nf) + " faces (every boundary face must belong to a patch)");
+                     str(n_faces()) + " faces (every boundary face must belong to a patch)");
   }
+}
+
+void PolyMesh::set_patches(std::vector<Patch> patches) {
+  // The halo bookkeeping of a distributed mesh hangs on its processor patches.
+  for (const auto *list : {&patches_, &patches})
+    for (const auto &p : *list)
+      if (p.type == "processor")
+        throw RunError("PolyMesh::set_patches: not for a mesh with processor patches ('" + p.name +
+                       "')");
+  check_patches(patches);
+  patches_ = std::move(patches);
 }
 
 void PolyMesh::build_cell_faces() const {

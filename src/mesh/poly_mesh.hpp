@@ -114,6 +114,11 @@ public:
   [[nodiscard]] const std::vector<Index> &neighbours() const { return neighbour_; }
   [[nodiscard]] bool is_internal(Index f) const { return f < n_internal_faces(); }
   [[nodiscard]] const std::vector<Patch> &patches() const { return patches_; }
+  /// Replaces the patch list (names, types, how the boundary faces are split among them) without
+  /// rebuilding the topology or the geometry; the patches must cover the boundary faces in order
+  /// as at construction (InputError naming the first that does not). Not for distributed
+  /// meshes (RunError if either list has a processor patch).
+  void set_patches(std::vector<Patch> patches);
   /// Index into patches() of boundary face f (n_internal_faces() <= f < n_faces()).
   [[nodiscard]] Index patch_of_face(Index f) const;
   /// Index of the patch called `name`, or -1.
@@ -185,6 +190,7 @@ public:
 private:
   static std::size_t uz(Index i) { return static_cast<std::size_t>(i); }
   void check_topology() const;
+  void check_patches(const std::vector<Patch> &patches) const;
   void build_cell_faces() const;
   void compute_geometry();
   void require_points() const {

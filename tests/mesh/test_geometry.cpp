@@ -1,5 +1,7 @@
 // Geometry invariants of PolyMesh: volumes add up to the domain, every closed cell's outward
-// area vectors sum to zero, centroids and patch areas are exact for planar geometry.
+// area vectors sum to zero, centroids and patch areas are exact for planar geometry; a new patch
+// list leaves the faces and the geometry as they were.
+#include "vtank/core/error.hpp"
 #include "vtank/mesh/block_mesh.hpp"
 #include "vtank/mesh/poly_mesh.hpp"
 #include "vtank/mesh/polyhedral_mesh.hpp"
@@ -247,6 +249,51 @@ TEST(PolyMeshGeometry, MedianDualPolyhedraAreClosed) {
   EXPECT_NEAR(total_volume(d), 2.0, 1e-13);
   EXPECT_LT(max_closure_error(d), 1e-14);
   EXPECT_GT(min_volume(d), 0.0);
+}
+
+// set_patches merges and renames patches in place: faces, order and geometry stay bit for bit;
+// a list that leaves a boundary face out, or overlaps, is an InputError naming the patch.
+TEST(PolyMeshGeometry, NewPatchListKeepsFacesAndGeometry) {
+  auto m = box_mesh(Vec3::Zero(), Vec3(1.0, 2.0, 0.1), {4, 5, 1}, CellKind::hexahedra,
+                    {1.0, 1.0, 1.0}, true);
+  const PolyMesh before = m;
+  const auto &p = m.patches();
+  ASSERT_EQ(p[0].name, "xmin");
+  std::vector<Patch> merged{{"walls", "wall", p[0].start, p[0].size + p[1].size + p[2].size, -1},
+                            {"lid", "wall", p[3].start, p[3].size, -1},
+                            p[4]};
+  m.set_patches(merged);
+  ASSERT_EQ(m.patches().size(), 3U);
+  EXPECT_EQ(m.patches()[0].name, "walls");
+  EXPECT_EQ(m.patches()[1].type, "wall");
+  EXPECT_EQ(m.find_patch("lid"), 1);
+  EXPECT_EQ(m.patch_of_face(before.patches()[1].start), 0);
+  EXPECT_EQ(m.owners(), before.owners());
+  EXPECT_EQ(m.face_point_list(), before.face_point_list());
+  for (Index f = 0; f < m.n_faces(); ++f) {
+    EXPECT_EQ(m.face_area(f), before.face_area(f));
+    EXPECT_EQ(m.face_centre(f), before.face_centre(f));
+  }
+  for (Index c = 0; c < m.n_cells(); ++c) {
+    EXPECT_EQ(m.cell_volume(c), before.cell_volume(c));
+    EXPECT_EQ(m.cell_centre(c), before.cell_centre(c));
+  }
+  auto gap = merged;
+  gap[1].size -= 1; // the last lid face belongs to no patch, frontAndBack starts one early
+  try {
+    m.set_patches(gap);
+    ADD_FAILURE() << "a patch list with a gap was accepted";
+  } catch (const InputError &e) {
+    EXPECT_NE(std::string(e.what()).find("patch 'frontAndBack' starts at face"), std::string::npos)
+        << e.what();
+  }
+  auto short_list = merged;
+  short_list.pop_back();
+  EXPECT_THROW(m.set_patches(short_list), InputError);
+  EXPECT_EQ(m.patches()[0].name, "walls"); // a refused list changes nothing
+  auto processor = merged;
+  processor[2].type = "processor";
+  EXPECT_THROW(m.set_patches(processor), RunError);
 }
 
 } // namespace

@@ -16,8 +16,9 @@ namespace vtank::flow {
 
 namespace {
 
-/// The same mesh with consecutive patches [first, first + count) merged into one named patch.
-mesh::PolyMesh merge_patches(const mesh::PolyMesh &m, std::size_t first, std::size_t count,
+/// Consecutive patches [first, first + count) merged into one named patch (the faces, their order
+/// and the geometry unchanged).
+mesh::PolyMesh merge_patches(mesh::PolyMesh m, std::size_t first, std::size_t count,
                              const std::string &name, const std::string &type) {
   std::vector<mesh::Patch> patches;
   for (std::size_t p = 0; p < m.patches().size(); ++p) {
@@ -31,8 +32,8 @@ mesh::PolyMesh merge_patches(const mesh::PolyMesh &m, std::size_t first, std::si
       patches.push_back(m.patches()[p]);
     }
   }
-  return mesh::PolyMesh(m.points(), m.face_point_offsets(), m.face_point_list(), m.owners(),
-                        m.neighbours(), std::move(patches), m.n_cells());
+  m.set_patches(std::move(patches));
+  return m;
 }
 
 mesh::PolyMesh renamed(mesh::PolyMesh m, const std::string &from, const std::string &to,
@@ -41,8 +42,8 @@ mesh::PolyMesh renamed(mesh::PolyMesh m, const std::string &from, const std::str
   std::vector<mesh::Patch> patches = m.patches();
   patches[static_cast<std::size_t>(p)].name = to;
   patches[static_cast<std::size_t>(p)].type = type;
-  return mesh::PolyMesh(m.points(), m.face_point_offsets(), m.face_point_list(), m.owners(),
-                        m.neighbours(), std::move(patches), m.n_cells());
+  m.set_patches(std::move(patches));
+  return m;
 }
 
 mesh::CellKind cell_kind(const std::string &name) {
@@ -55,14 +56,15 @@ Index count(double cells) { return static_cast<Index>(cells); }
 
 /// Lid-driven cavity [0, L]² × [0, thickness]: patches lid (y = L), fixedWalls, frontAndBack.
 mesh::PolyMesh cavity_mesh(const MeshSettings &s) {
-  const auto box = mesh::box_mesh(Vec3::Zero(), Vec3(s.length, s.length, s.thickness),
-                                  {count(s.cells[0]), count(s.cells[1]), 1}, cell_kind(s.cell_kind),
-                                  {1.0, 1.0, 1.0}, true);
+  auto box = mesh::box_mesh(Vec3::Zero(), Vec3(s.length, s.length, s.thickness),
+                            {count(s.cells[0]), count(s.cells[1]), 1}, cell_kind(s.cell_kind),
+                            {1.0, 1.0, 1.0}, true);
   const Index xmin = box.find_patch("xmin");
   if (xmin < 0 || box.find_patch("xmax") != xmin + 1 || box.find_patch("ymin") != xmin + 2) {
     throw RunError("cavity mesh: unexpected patch order of box_mesh");
   }
-  auto walls = merge_patches(box, static_cast<std::size_t>(xmin), 3, "fixedWalls", "wall");
+  auto walls =
+      merge_patches(std::move(box), static_cast<std::size_t>(xmin), 3, "fixedWalls", "wall");
   return renamed(std::move(walls), "ymax", "lid", "wall");
 }
 
